@@ -1,0 +1,40 @@
+using System.IO;
+using System.Linq;
+using System.Reflection;
+using NUnit.Framework;
+using OpenPbd.PackageTool;
+
+namespace OpenPbd.PackageTool.Tests;
+
+/// <summary>The package rules over this repository itself.</summary>
+public class RepositoryRulesTests
+{
+    static readonly string Root = PackageValidator.FindProjectRoot(TestContext.CurrentContext.TestDirectory);
+
+    [Test]
+    public void RepositoryPassesEveryPackageRule() =>
+        Assert.That(PackageValidator.Check(Root).Select(p => p.ToString()), Is.Empty);
+
+    [Test]
+    public void RuleCheckSeesTheWholePackage()
+    {
+        var assets = AssetTree.Assets(Path.Combine(Root, PackageValidator.PackagePath)).ToArray();
+        Assert.That(assets, Has.Some.EndsWith("package.json"));
+        Assert.That(assets, Has.Some.EndsWith("OpenPbd.asmdef"));
+        Assert.That(assets.Count(a => a.EndsWith(".cs")), Is.GreaterThan(10));
+        Assert.That(assets, Has.None.Contains("Documentation~"));
+    }
+
+    [Test]
+    public void TestCaseSourcesOfThePackageTestsAreStatic()
+    {
+        foreach (var name in new[] { "OpenPbd.Tests", "OpenPbd.Editor.Tests" })
+        {
+            var path = Path.Combine(Root, "DotNet", name, "bin");
+            var dll = Directory.EnumerateFiles(path, name + ".dll", SearchOption.AllDirectories).OrderByDescending(File.GetLastWriteTimeUtc).FirstOrDefault();
+            if (dll == null) Assert.Inconclusive($"{name} is not built yet");
+            var sources = StaticSourceRule.NonStaticSources(dll);
+            Assert.That(sources, Is.Empty, $"TestCaseSource/ValueSource members must be static in {name}");
+        }
+    }
+}

@@ -1,0 +1,25 @@
+using System;
+using System.IO;
+using System.Linq;
+using OpenPbd.PackageTool;
+
+// openpbd-package check            : every package rule over the project (exit 1 on problems)
+// openpbd-package metas [paths...] : write canonical .meta files for new assets under Assets/ and the package
+var root = PackageValidator.FindProjectRoot(Directory.GetCurrentDirectory());
+var command = args.FirstOrDefault() ?? "check";
+switch (command)
+{
+    case "check":
+        var problems = PackageValidator.Check(root);
+        foreach (var p in problems) Console.WriteLine(p);
+        Console.WriteLine(problems.Count == 0 ? "package rules: OK" : $"package rules: {problems.Count} problems");
+        return problems.Count == 0 ? 0 : 1;
+    case "metas":
+        var roots = args.Length > 1 ? args.Skip(1).Select(Path.GetFullPath).ToArray()
+            : new[] { Path.Combine(root, "Assets"), Path.Combine(root, PackageValidator.PackagePath) };
+        foreach (var written in MetaRules.WriteMissing(roots)) Console.WriteLine("wrote " + MetaRules.Rel(root, written));
+        return 0;
+    default:
+        Console.Error.WriteLine($"unknown command '{command}': use check or metas");
+        return 2;
+}

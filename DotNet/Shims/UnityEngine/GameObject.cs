@@ -1,0 +1,48 @@
+using System;
+using System.Collections.Generic;
+
+namespace UnityEngine
+{
+    /// <summary>Shim of UnityEngine.GameObject: a name, a Transform and a list of components.</summary>
+    public sealed class GameObject : Object
+    {
+        readonly List<Component> m_Components = new List<Component>();
+
+        public GameObject() : this("New Game Object") { }
+
+        public GameObject(string name)
+        {
+            this.name = name;
+            transform = AddComponentInternal(new Transform());
+        }
+
+        public Transform transform { get; }
+
+        public T AddComponent<T>() where T : Component, new()
+        {
+            if (typeof(T) == typeof(Transform)) throw new InvalidOperationException("A GameObject already has a Transform");
+            return AddComponentInternal(new T());
+        }
+
+        T AddComponentInternal<T>(T component) where T : Component
+        {
+            component.m_GameObject = this;
+            component.name = name;
+            m_Components.Add(component);
+            return component;
+        }
+
+        public T GetComponent<T>() where T : Component
+        {
+            foreach (var c in m_Components) if (c is T t && !c.m_Destroyed) return t;
+            return null;
+        }
+
+        internal override void OnDestroyInternal()
+        {
+            base.OnDestroyInternal();
+            foreach (var c in m_Components) c.m_Destroyed = true;
+            foreach (var child in transform.DetachedChildren()) DestroyImmediate(child.gameObject);
+        }
+    }
+}

@@ -1,0 +1,47 @@
+using System;
+
+namespace UnityEngine
+{
+    /// <summary>
+    /// Shim of UnityEngine.Object: a name, and Unity's "fake null" (a destroyed object compares equal to null).
+    /// </summary>
+    public class Object
+    {
+        internal bool m_Destroyed;
+
+        public string name { get; set; } = string.Empty;
+
+        public static void Destroy(Object obj) => DestroyImmediate(obj);
+
+        public static void DestroyImmediate(Object obj)
+        {
+            if (obj is null) return;
+            obj.OnDestroyInternal();
+        }
+
+        internal virtual void OnDestroyInternal() => m_Destroyed = true;
+
+        public static implicit operator bool(Object exists) => !(exists is null) && !exists.m_Destroyed;
+
+        public static bool operator ==(Object x, Object y)
+        {
+            bool xNull = x is null || x.m_Destroyed, yNull = y is null || y.m_Destroyed;
+            if (xNull || yNull) return xNull && yNull;
+            return ReferenceEquals(x, y);
+        }
+
+        public static bool operator !=(Object x, Object y) => !(x == y);
+        public override bool Equals(object other) => other is Object o ? this == o : other is null && m_Destroyed;
+        public override int GetHashCode() => base.GetHashCode();
+        public override string ToString() => $"{name} ({GetType().FullName})";
+    }
+
+    /// <summary>Shim of UnityEngine.Component: attached to one GameObject.</summary>
+    public class Component : Object
+    {
+        internal GameObject m_GameObject;
+        public GameObject gameObject => m_GameObject;
+        public Transform transform => m_GameObject.transform;
+        public T GetComponent<T>() where T : Component => m_GameObject.GetComponent<T>();
+    }
+}

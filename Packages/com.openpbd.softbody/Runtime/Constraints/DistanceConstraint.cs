@@ -1,0 +1,87 @@
+using System.Runtime.CompilerServices;
+using OpenPbd.Dynamics;
+using Unity.Mathematics;
+
+namespace OpenPbd.Constraints
+{
+    /// <summary>
+    /// The stick: a distance constraint C(xa, xb) = |xa - xb| - L between two particles, with gradient n = (xa - xb) / |xa - xb|
+    /// for a and -n for b. Pure functions on plain data: the solver jobs forward to them and tests call them directly.
+    /// </summary>
+    public static class DistanceConstraint
+    {
+        /// <summary>Below this distance (m) the gradient is undefined and the constraint is skipped, not divided by.</summary>
+        public const float MinLength = 1e-12f;
+
+        /// <summary>Below this generalised inverse mass the constraint cannot move anything and is skipped (as Jolt does).</summary>
+        public const float MinDenominator = 1e-12f;
+
+        /// <summary>Whether a stick of <paramref name="kind"/> acts at constraint value <paramref name="c"/> (m).</summary>
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
+        public static bool IsActive(StickKind kind, float c) =>
+            kind == StickKind.Bilateral || (kind == StickKind.TensionOnly ? c > 0f : c < 0f);
+
+        /// <summary>
+        /// One XPBD projection (Macklin, Müller, Chentanez 2016, "XPBD: Position-Based Simulation of Compliant Constrained
+        /// Dynamics", eq. 18 with the damping of eq. 26):
+        /// <code>
+        /// alpha~ = alpha / h^2,  gamma = alpha beta / h
+        /// delta-lambda = (-C - alpha~ lambda - gamma n . ((xa - xa_prev) - (xb - xb_prev))) / ((1 + gamma)(wa + wb) + alpha~)
+        /// xa += wa n delta-lambda,  xb -= wb n delta-lambda,  lambda += delta-lambda
+        /// </code>
+        /// alpha is the compliance (m/N), beta the damping (N s/m), h the substep (s), x_prev the positions at the start of
+        /// the substep. The force the stick exerts is lambda / h^2. Returns delta-lambda (0 when skipped).
+        /// </summary>
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
+        public static float ProjectXpbd(ref float3 xa, ref float3 xb, float3 prevA, float3 prevB, float wa, float wb,
+            float restLength, float compliance, float damping, StickKind kind, float h, ref float lambda)
+        {
+            float3 d = xa - xb;
+            float len = math.length(d);
+            if (len < MinLength) return 0f;
+            float c = len - restLength;
+            if (!IsActive(kind, c)) return 0f;
+            float invH = 1f / h;
+            float alphaTilde = compliance * invH * invH;
+            float gamma = compliance * damping * invH;
+            float denominator = (1f + gamma) * (wa + wb) + alphaTilde;
+            if (denominator < MinDenominator) return 0f;
+            float3 n = d * (1f / len);
+            float relativeMotion = math.dot(n, (xa - prevA) - (xb - prevB));
+            float deltaLambda = (-c - alphaTilde * lambda - gamma * relativeMotion) / denominator;
+            lambda += deltaLambda;
+            xa += (wa * deltaLambda) * n;
+            xb -= (wb * deltaLambda) * n;
+            return deltaLambda;
+        }
+
+        /// <summary>
+        /// One PBD projection with stiffness k (Müller, Heidelberger, Hennix, Ratcliff 2007, "Position Based Dynamics", eq. 10-11):
+        /// <code>
+        /// xa -= k wa / (wa + wb) C n,  xb += k wb / (wa + wb) C n
+        /// </code>
+        /// Its effect depends on the substep and iteration counts; see <see cref="EffectiveStiffness"/>.
+        /// </summary>
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
+        public static void ProjectPbd(ref float3 xa, ref float3 xb, float wa, float wb, float restLength, float stiffness, StickKind kind)
+        {
+            float3 d = xa - xb;
+            float len = math.length(d);
+            if (len < MinLength) return;
+            float c = len - restLength;
+            if (!IsActive(kind, c)) return;
+            float w = wa + wb;
+            if (w < MinDenominator) return;
+            float3 correction = (stiffness * c / (w * len)) * d;
+            xa -= wa * correction;
+            xb += wb * correction;
+        }
+
+        /// <summary>
+        /// Müller et al. 2007's correction k' = 1 - (1 - k)^(1/n) for n iterations, so that n projections remove the same
+        /// fraction (1 - (1 - k')^n = k) of the error as one projection with k would.
+        /// </summary>
+        public static float EffectiveStiffness(float stiffness, int iterations) =>
+            iterations <= 1 ? stiffness : 1f - math.pow(1f - stiffness, 1f / iterations);
+    }
+}

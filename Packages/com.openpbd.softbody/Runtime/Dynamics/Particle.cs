@@ -1,0 +1,27 @@
+using Unity.Mathematics;
+
+namespace OpenPbd.Dynamics
+{
+    /// <summary>
+    /// A point mass of a <see cref="VerletParticleSystem"/> (the thesis' Particle): its position, its position one
+    /// substep earlier (Verlet keeps velocity implicitly as (Position - PreviousPosition) / h), its mass and the force
+    /// accumulated for the current frame. A pinned particle has inverse mass 0: constraints never move it.
+    /// </summary>
+    public struct Particle
+    {
+        /// <summary>Position in metres.</summary>
+        public float3 Position;
+
+        /// <summary>Position one substep earlier, in metres.</summary>
+        public float3 PreviousPosition;
+
+        /// <summary>Mass in kg (kept for pinned particles too, for energy and reports).</summary>
+        public float Mass;
+
+        /// <summary>1 / Mass, or 0 for a pinned particle.</summary>
+        public float InverseMass;
+
+        /// <summary>External force in N accumulated for the current frame; cleared after each frame.</summary>
+        public float3 Force;
+    }
+}

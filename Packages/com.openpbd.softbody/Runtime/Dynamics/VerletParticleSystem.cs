@@ -1,0 +1,183 @@
+using System;
+using System.Collections.Generic;
+using OpenPbd.Solver;
+using Unity.Collections;
+using Unity.Mathematics;
+
+namespace OpenPbd.Dynamics
+{
+    /// <summary>
+    /// The thesis' VerletParticleSystem: particles (structure of arrays in native memory), the sticks between them, and
+    /// the pins. Sticks are kept in solver order: the order they were added for <see cref="SolverMode.Sequential"/>, or
+    /// grouped into colour batches for <see cref="SolverMode.Colored"/>; <see cref="Stick.Id"/> keeps the added index.
+    /// Dispose it to free the native memory.
+    /// </summary>
+    public sealed class VerletParticleSystem : IDisposable
+    {
+        public NativeArray<float3> Positions;
+        public NativeArray<float3> PreviousPositions;
+        public NativeArray<float3> Forces;
+        public NativeArray<float> Masses;
+        public NativeArray<float> InverseMasses;
+        public NativeArray<Stick> Sticks;
+        /// <summary>Each stick's XPBD multiplier accumulated over the last substep; its force is lambda / h^2 (N).</summary>
+        public NativeArray<float> Lambdas;
+        public NativeArray<Pin> Pins;
+
+        int[] m_BatchStarts = { 0, 0 };
+        int[] m_StickSlotOfId;
+
+        /// <summary>
+        /// Builds the system. Each particle's Mass must be positive and finite and its positions finite; its InverseMass is
+        /// set to 1 / Mass, or 0 when a pin holds it. Sticks must join two different existing particles with a finite
+        /// rest length, compliance and damping &gt;= 0 and a PBD stiffness in [0, 1]. Throws ArgumentException otherwise.
+        /// </summary>
+        public VerletParticleSystem(IReadOnlyList<Particle> particles, IReadOnlyList<Stick> sticks, IReadOnlyList<Pin> pins)
+        {
+            if (particles == null) throw new ArgumentNullException(nameof(particles));
+            sticks = sticks ?? Array.Empty<Stick>();
+            pins = pins ?? Array.Empty<Pin>();
+            int n = particles.Count;
+            var pinned = new bool[n];
+            for (int i = 0; i < pins.Count; i++)
+            {
+                Check.Index(pins[i].Particle, n, $"pins[{i}].Particle");
+                Check.Finite(pins[i].Anchor, $"pins[{i}].Anchor");
+                pinned[pins[i].Particle] = true;
+            }
+            for (int i = 0; i < n; i++)
+            {
+                Check.Finite(particles[i].Position, $"particles[{i}].Position");
+                Check.Finite(particles[i].PreviousPosition, $"particles[{i}].PreviousPosition");
+                Check.Positive(particles[i].Mass, $"particles[{i}].Mass");
+                Check.Finite(particles[i].Force, $"particles[{i}].Force");
+            }
+            for (int i = 0; i < sticks.Count; i++) ValidateStick(sticks[i], n, $"sticks[{i}]");
+
+            Positions = new NativeArray<float3>(n, Allocator.Persistent);
+            PreviousPositions = new NativeArray<float3>(n, Allocator.Persistent);
+            Forces = new NativeArray<float3>(n, Allocator.Persistent);
+            Masses = new NativeArray<float>(n, Allocator.Persistent);
+            InverseMasses = new NativeArray<float>(n, Allocator.Persistent);
+            for (int i = 0; i < n; i++)
+            {
+                Positions[i] = particles[i].Position;
+                PreviousPositions[i] = particles[i].PreviousPosition;
+                Forces[i] = particles[i].Force;
+                Masses[i] = particles[i].Mass;
+                InverseMasses[i] = pinned[i] ? 0f : 1f / particles[i].Mass;
+            }
+            Sticks = new NativeArray<Stick>(sticks.Count, Allocator.Persistent);
+            for (int i = 0; i < sticks.Count; i++)
+            {
+                Stick s = sticks[i];
+                s.Id = i;
+                Sticks[i] = s;
+            }
+            Lambdas = new NativeArray<float>(sticks.Count, Allocator.Persistent);
+            Pins = new NativeArray<Pin>(pins.Count, Allocator.Persistent);
+            for (int i = 0; i < pins.Count; i++) Pins[i] = pins[i];
+            OrderSticks(SolverMode.Sequential);
+        }
+
+        public int ParticleCount => Positions.Length;
+        public int StickCount => Sticks.Length;
+
+        /// <summary>Colour batches: batch b holds the sticks in slots [BatchStart(b), BatchStart(b + 1)).</summary>
+        public int BatchCount => m_BatchStarts.Length - 1;
+        public int BatchStart(int batch) => m_BatchStarts[batch];
+
+        /// <summary>Whether the last batch is the colouring's overflow, whose sticks may share particles (run on one thread).</summary>
+        public bool LastBatchIsSequential { get; private set; }
+
+        /// <summary>The solver-order slot of the stick added as <paramref name="id"/>.</summary>
+        public int StickSlot(int id)
+        {
+            Check.Index(id, StickCount, nameof(id));
+            return m_StickSlotOfId[id];
+        }
+
+        public Particle GetParticle(int index)
+        {
+            Check.Index(index, ParticleCount, nameof(index));
+            return new Particle
+            {
+                Position = Positions[index],
+                PreviousPosition = PreviousPositions[index],
+                Mass = Masses[index],
+                InverseMass = InverseMasses[index],
+                Force = Forces[index],
+            };
+        }
+
+        /// <summary>Adds an external force (N) for the current frame.</summary>
+        public void AddForce(int index, float3 force)
+        {
+            Check.Index(index, ParticleCount, nameof(index));
+            Check.Finite(force, nameof(force));
+            Forces[index] += force;
+        }
+
+        /// <summary>Moves a pin's anchor; the pinned particle follows at the next substep.</summary>
+        public void SetAnchor(int pin, float3 anchor)
+        {
+            Check.Index(pin, Pins.Length, nameof(pin));
+            Check.Finite(anchor, nameof(anchor));
+            Pin p = Pins[pin];
+            p.Anchor = anchor;
+            Pins[pin] = p;
+        }
+
+        /// <summary>Teleports a particle and gives it <paramref name="velocity"/> for substeps of length <paramref name="h"/>.</summary>
+        public void SetState(int index, float3 position, float3 velocity, float h)
+        {
+            Check.Index(index, ParticleCount, nameof(index));
+            Check.Finite(position, nameof(position));
+            Check.Finite(velocity, nameof(velocity));
+            Check.Positive(h, nameof(h));
+            Positions[index] = position;
+            PreviousPositions[index] = position - velocity * h;
+        }
+
+        /// <summary>Puts the sticks in the order <paramref name="mode"/> projects them (see <see cref="StickColoring"/>).</summary>
+        public void OrderSticks(SolverMode mode)
+        {
+            var sticks = Sticks.ToArray();
+            bool overflow = false;
+            m_BatchStarts = mode == SolverMode.Colored
+                ? StickColoring.SortIntoBatches(sticks, ParticleCount, out overflow)
+                : StickColoring.SortById(sticks);
+            LastBatchIsSequential = overflow;
+            Sticks.CopyFrom(sticks);
+            m_StickSlotOfId = new int[sticks.Length];
+            for (int slot = 0; slot < sticks.Length; slot++) m_StickSlotOfId[sticks[slot].Id] = slot;
+            for (int i = 0; i < Lambdas.Length; i++) Lambdas[i] = 0f;
+        }
+
+        static void ValidateStick(Stick s, int particleCount, string name)
+        {
+            Check.Index(s.A, particleCount, name + ".A");
+            Check.Index(s.B, particleCount, name + ".B");
+            if (s.A == s.B) throw new ArgumentException($"{name} joins particle {s.A} to itself", name);
+            Check.NonNegative(s.RestLength, name + ".RestLength");
+            Check.NonNegative(s.Compliance, name + ".Compliance");
+            Check.NonNegative(s.Damping, name + ".Damping");
+            if (!(s.Stiffness >= 0f && s.Stiffness <= 1f))
+                throw new ArgumentException($"{name}.Stiffness must be in [0, 1], got {s.Stiffness}", name + ".Stiffness");
+            if (!Enum.IsDefined(typeof(StickKind), s.Kind)) throw new ArgumentException($"{name}.Kind {(int)s.Kind} is not a StickKind", name + ".Kind");
+            if (!Enum.IsDefined(typeof(StickModel), s.Model)) throw new ArgumentException($"{name}.Model {(int)s.Model} is not a StickModel", name + ".Model");
+        }
+
+        public void Dispose()
+        {
+            if (Positions.IsCreated) Positions.Dispose();
+            if (PreviousPositions.IsCreated) PreviousPositions.Dispose();
+            if (Forces.IsCreated) Forces.Dispose();
+            if (Masses.IsCreated) Masses.Dispose();
+            if (InverseMasses.IsCreated) InverseMasses.Dispose();
+            if (Sticks.IsCreated) Sticks.Dispose();
+            if (Lambdas.IsCreated) Lambdas.Dispose();
+            if (Pins.IsCreated) Pins.Dispose();
+        }
+    }
+}

@@ -1,0 +1,21 @@
+using OpenPbd.Dynamics;
+using Unity.Jobs;
+
+namespace OpenPbd.Solver
+{
+    /// <summary>
+    /// The extension point of the solver loop: a kind of constraint projected once per Gauss-Seidel iteration, after the
+    /// sticks and before the pins (add it with <see cref="SoftbodySimulation.AddConstraintSolver"/>).
+    /// </summary>
+    public interface IConstraintSolver
+    {
+        /// <summary>Once per frame before the substeps (e.g. to gather collision candidates for the frame).</summary>
+        void BeginFrame(VerletParticleSystem system, float frameDt);
+
+        /// <summary>Projects the constraints once on the calling thread (sequential mode).</summary>
+        void Run(VerletParticleSystem system, in SubstepContext context);
+
+        /// <summary>Schedules one projection of the constraints after <paramref name="dependsOn"/> (colored mode).</summary>
+        JobHandle Schedule(VerletParticleSystem system, in SubstepContext context, JobHandle dependsOn);
+    }
+}

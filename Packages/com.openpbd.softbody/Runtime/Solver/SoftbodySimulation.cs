@@ -1,0 +1,133 @@
+using System;
+using System.Collections.Generic;
+using OpenPbd.Dynamics;
+using Unity.Jobs;
+using Unity.Mathematics;
+
+namespace OpenPbd.Solver
+{
+    /// <summary>
+    /// The plain C# core a Softbody drives: each frame splits dt into substeps; each substep predicts positions with
+    /// time-corrected Verlet, clears the XPBD multipliers, then runs the Gauss-Seidel iterations, each projecting the
+    /// sticks, then every added <see cref="IConstraintSolver"/>, then the pins. External forces are cleared after the frame.
+    /// </summary>
+    public sealed class SoftbodySimulation : IDisposable
+    {
+        readonly List<IConstraintSolver> m_Solvers = new List<IConstraintSolver>();
+        readonly bool m_OwnsSystem;
+        SolverSettings m_Settings;
+
+        /// <summary>Takes over <paramref name="system"/> (disposed with the simulation when <paramref name="ownsSystem"/>).</summary>
+        public SoftbodySimulation(VerletParticleSystem system, SolverSettings settings, bool ownsSystem = true)
+        {
+            System = system ?? throw new ArgumentNullException(nameof(system));
+            m_OwnsSystem = ownsSystem;
+            settings.Validate();
+            m_Settings = settings;
+            PreviousSubstep = settings.Dt / settings.Substeps;
+            System.OrderSticks(settings.Mode);
+            m_Solvers.Add(new StickSolver());
+            m_Solvers.Add(new PinSolver());
+        }
+
+        public VerletParticleSystem System { get; }
+
+        /// <summary>The solver parameters; setting them validates them (ArgumentException) and re-orders sticks for a new mode.</summary>
+        public SolverSettings Settings
+        {
+            get => m_Settings;
+            set
+            {
+                value.Validate();
+                bool reorder = value.Mode != m_Settings.Mode;
+                m_Settings = value;
+                if (reorder) System.OrderSticks(value.Mode);
+            }
+        }
+
+        /// <summary>The length of the last substep (s); particle velocity is (x - x_prev) / PreviousSubstep.</summary>
+        public float PreviousSubstep { get; private set; }
+
+        /// <summary>Simulated time (s).</summary>
+        public double Time { get; private set; }
+
+        /// <summary>Frames stepped.</summary>
+        public int Frame { get; private set; }
+
+        /// <summary>Adds a constraint kind, projected after the sticks and before the pins in each iteration.</summary>
+        public void AddConstraintSolver(IConstraintSolver solver)
+        {
+            if (solver == null) throw new ArgumentNullException(nameof(solver));
+            m_Solvers.Insert(m_Solvers.Count - 1, solver);
+        }
+
+        /// <summary>Steps one frame of <see cref="SolverSettings.Dt"/>.</summary>
+        public FrameStep Step() => Step(m_Settings.Dt);
+
+        /// <summary>Steps one frame of <paramref name="dt"/> seconds (positive and finite, else ArgumentException).</summary>
+        public FrameStep Step(float dt)
+        {
+            Check.Positive(dt, nameof(dt));
+            FrameStep step = Plan(dt, m_Settings);
+            foreach (var solver in m_Solvers) solver.BeginFrame(System, step.SimulatedDt);
+            var context = new SubstepContext
+            {
+                H = step.H,
+                Iterations = m_Settings.Iterations,
+                Gravity = m_Settings.Gravity,
+                CorrectPbdStiffness = m_Settings.CorrectPbdStiffness,
+            };
+            bool parallel = m_Settings.Mode == SolverMode.Colored;
+            JobHandle handle = default;
+            for (int s = 0; s < step.Substeps; s++)
+            {
+                context.HPrevious = PreviousSubstep;
+                var integrate = new IntegrateJob
+                {
+                    Positions = System.Positions,
+                    PreviousPositions = System.PreviousPositions,
+                    Forces = System.Forces,
+                    InverseMasses = System.InverseMasses,
+                    Context = context,
+                    Drag = m_Settings.Drag,
+                    MaxSpeed = m_Settings.MaxSpeed,
+                };
+                var clear = new ClearLambdasJob { Lambdas = System.Lambdas };
+                if (parallel)
+                {
+                    handle = integrate.Schedule(System.ParticleCount, 1024, handle);
+                    handle = clear.Schedule(handle);
+                    for (int it = 0; it < m_Settings.Iterations; it++)
+                        foreach (var solver in m_Solvers) handle = solver.Schedule(System, context, handle);
+                }
+                else
+                {
+                    integrate.Run(System.ParticleCount);
+                    clear.Run();
+                    for (int it = 0; it < m_Settings.Iterations; it++)
+                        foreach (var solver in m_Solvers) solver.Run(System, context);
+                }
+                PreviousSubstep = step.H;
+            }
+            handle.Complete();
+            for (int i = 0; i < System.ParticleCount; i++) System.Forces[i] = float3.zero;
+            Time += step.SimulatedDt;
+            Frame++;
+            return step;
+        }
+
+        /// <summary>How a frame of <paramref name="dt"/> is split (see <see cref="SolverSettings"/>).</summary>
+        public static FrameStep Plan(float dt, SolverSettings settings)
+        {
+            bool clamped = dt > settings.MaxFrameDt;
+            float simulated = clamped ? settings.MaxFrameDt : dt;
+            int substeps = math.max(settings.Substeps, (int)math.ceil(simulated / settings.MaxSubstepDt - 1e-4f));
+            return new FrameStep { SimulatedDt = simulated, Substeps = substeps, H = simulated / substeps, Clamped = clamped };
+        }
+
+        public void Dispose()
+        {
+            if (m_OwnsSystem) System.Dispose();
+        }
+    }
+}

@@ -1,0 +1,53 @@
+using OpenPbd.Dynamics;
+using Unity.Jobs;
+
+namespace OpenPbd.Solver
+{
+    /// <summary>Projects the system's sticks: one sweep in slot order, or colour batch after colour batch in parallel.</summary>
+    public sealed class StickSolver : IConstraintSolver
+    {
+        /// <summary>Sticks per work item of a parallel batch.</summary>
+        public const int InnerLoopBatchCount = 512;
+
+        public void BeginFrame(VerletParticleSystem system, float frameDt) { }
+
+        public void Run(VerletParticleSystem system, in SubstepContext context) =>
+            Job(system, context, 0, system.StickCount).Run();
+
+        public JobHandle Schedule(VerletParticleSystem system, in SubstepContext context, JobHandle dependsOn)
+        {
+            JobHandle handle = dependsOn;
+            int parallelBatches = system.BatchCount - (system.LastBatchIsSequential ? 1 : 0);
+            for (int b = 0; b < parallelBatches; b++)
+            {
+                int start = system.BatchStart(b), count = system.BatchStart(b + 1) - start;
+                var job = new ProjectStickBatchJob
+                {
+                    Positions = system.Positions,
+                    PreviousPositions = system.PreviousPositions,
+                    InverseMasses = system.InverseMasses,
+                    Sticks = system.Sticks,
+                    Lambdas = system.Lambdas,
+                    Context = context,
+                    Start = start,
+                };
+                handle = job.Schedule(count, InnerLoopBatchCount, handle);
+            }
+            if (system.LastBatchIsSequential)
+                handle = Job(system, context, system.BatchStart(system.BatchCount - 1), system.StickCount).Schedule(handle);
+            return handle;
+        }
+
+        static ProjectSticksJob Job(VerletParticleSystem system, in SubstepContext context, int start, int end) => new ProjectSticksJob
+        {
+            Positions = system.Positions,
+            PreviousPositions = system.PreviousPositions,
+            InverseMasses = system.InverseMasses,
+            Sticks = system.Sticks,
+            Lambdas = system.Lambdas,
+            Context = context,
+            Start = start,
+            End = end,
+        };
+    }
+}
