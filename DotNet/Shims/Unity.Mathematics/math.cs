@@ -21,6 +21,7 @@ namespace Unity.Mathematics
 
         [MethodImpl(MethodImplOptions.AggressiveInlining)] public static int asint(float x) => BitConverter.SingleToInt32Bits(x);
         [MethodImpl(MethodImplOptions.AggressiveInlining)] public static float asfloat(int x) => BitConverter.Int32BitsToSingle(x);
+        [MethodImpl(MethodImplOptions.AggressiveInlining)] public static int3 asint(float3 x) => new int3(asint(x.x), asint(x.y), asint(x.z));
 
         // Unity: min(x, y) = isnan(y) || x < y ? x : y ; max(x, y) = isnan(y) || x > y ? x : y
         [MethodImpl(MethodImplOptions.AggressiveInlining)] public static float min(float x, float y) => float.IsNaN(y) || x < y ? x : y;

@@ -54,6 +54,26 @@ namespace OpenPbd.Solver
         /// <summary>Frames stepped.</summary>
         public int Frame { get; private set; }
 
+        /// <summary>
+        /// Gives particle <paramref name="index"/> the velocity <paramref name="velocity"/> (m/s) now, started consistently
+        /// for Verlet under gravity: x_prev = x - v h + g h^2 / 2 with h = <see cref="PreviousSubstep"/>, so that a free
+        /// particle follows x0 + v t + g t^2 / 2 exactly.
+        /// </summary>
+        public void SetVelocity(int index, float3 velocity)
+        {
+            Check.Index(index, System.ParticleCount, nameof(index));
+            Check.Finite(velocity, nameof(velocity));
+            float h = PreviousSubstep;
+            System.PreviousPositions[index] = System.Positions[index] - velocity * h + m_Settings.Gravity * (0.5f * h * h);
+        }
+
+        /// <summary>The implicit Verlet velocity (x - x_prev) / h: the mean velocity over the last substep (m/s).</summary>
+        public float3 Velocity(int index)
+        {
+            Check.Index(index, System.ParticleCount, nameof(index));
+            return VerletIntegration.Velocity(System.Positions[index], System.PreviousPositions[index], PreviousSubstep);
+        }
+
         /// <summary>Adds a constraint kind, projected after the sticks and before the pins in each iteration.</summary>
         public void AddConstraintSolver(IConstraintSolver solver)
         {
