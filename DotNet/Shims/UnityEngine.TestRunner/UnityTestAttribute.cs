@@ -40,12 +40,21 @@ namespace UnityEngine.TestTools
         {
             public CoroutineTestCommand(Test test) : base(test) { }
 
+#if UNITY_CUSTOM_NUNIT
+            public override TestResult Execute(ITestExecutionContext context)
+#else
             public override TestResult Execute(TestExecutionContext context)
+#endif
             {
                 var method = (TestMethod)Test;
                 try
                 {
-                    var routine = (IEnumerator)method.Method.Invoke(context.TestObject, method.Arguments);
+#if UNITY_CUSTOM_NUNIT
+                    object[] arguments = null; // compile-check mode only: Unity's own runner executes UnityTests there
+#else
+                    object[] arguments = method.Arguments;
+#endif
+                    var routine = (IEnumerator)method.Method.Invoke(context.TestObject, arguments);
                     CoroutineStepper.Run(routine);
                     context.CurrentResult.SetResult(ResultState.Success);
                 }

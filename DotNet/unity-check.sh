@@ -1,0 +1,15 @@
+#!/usr/bin/env bash
+# Real-Unity API check: compiles the package Runtime, Editor and both test assemblies against real Unity DLLs.
+# usage: DotNet/unity-check.sh <unity-managed-dir[;more dirs]> <unity nunit.framework.dll> [unity netstandard profile dir]
+set -euo pipefail
+cd "$(dirname "$0")"
+managed="${1:?folder of Unity managed DLLs, e.g. Editor/Data/Managed;Library/ScriptAssemblies}"
+nunit="${2:?the nunit.framework.dll of com.unity.ext.nunit (net40/unity-custom)}"
+profile="${3:-}"
+props=(-c Release -p:UnityManagedDir="$managed" -p:UnityNUnitDll="$nunit")
+[ -n "$profile" ] && props+=(-p:UnityNetStandardDir="$profile")
+for project in OpenPbd/OpenPbd.csproj OpenPbd.Editor/OpenPbd.Editor.csproj OpenPbd.Tests/OpenPbd.Tests.csproj OpenPbd.Editor.Tests/OpenPbd.Editor.Tests.csproj; do
+  echo "== $project against real Unity DLLs"
+  dotnet build "$project" "${props[@]}" -nologo -clp:ErrorsOnly
+done
+echo "real-Unity check: all package assemblies compiled"
