@@ -32,7 +32,7 @@ public class RepositoryRulesTests
         {
             var path = Path.Combine(Root, "DotNet", name, "bin");
             var dll = Directory.EnumerateFiles(path, name + ".dll", SearchOption.AllDirectories).OrderByDescending(File.GetLastWriteTimeUtc).FirstOrDefault();
-            if (dll == null) Assert.Inconclusive($"{name} is not built yet");
+            Assert.That(dll, Is.Not.Null, $"{name} is built before this project (see its ProjectReference)");
             var sources = StaticSourceRule.NonStaticSources(dll);
             Assert.That(sources, Is.Empty, $"TestCaseSource/ValueSource members must be static in {name}");
         }
