@@ -34,15 +34,18 @@ namespace OpenPbd.Solver
         }
     }
 
-    /// <summary>One Gauss-Seidel sweep over sticks [Start, End) in slot order, on one thread.</summary>
+    /// <summary>
+    /// Projects sticks [Start, End): as an IJob, one Gauss-Seidel sweep in slot order on one thread; as an
+    /// IJobParallelFor over End - Start indices, one colour batch whose sticks share no particle.
+    /// </summary>
     [BurstCompile(FloatMode = FloatMode.Deterministic)]
-    public struct ProjectSticksJob : IJob
+    public struct ProjectSticksJob : IJob, IJobParallelFor
     {
-        public NativeArray<float3> Positions;
+        [NativeDisableParallelForRestriction] public NativeArray<float3> Positions;
         [ReadOnly] public NativeArray<float3> PreviousPositions;
         [ReadOnly] public NativeArray<float> InverseMasses;
         [ReadOnly] public NativeArray<Stick> Sticks;
-        public NativeArray<float> Lambdas;
+        [NativeDisableParallelForRestriction] public NativeArray<float> Lambdas;
         public SubstepContext Context;
         public int Start;
         public int End;
@@ -52,19 +55,6 @@ namespace OpenPbd.Solver
             for (int slot = Start; slot < End; slot++)
                 StickProjection.Project(slot, Positions, PreviousPositions, InverseMasses, Sticks, Lambdas, Context);
         }
-    }
-
-    /// <summary>One colour batch of sticks in parallel: no two sticks of the batch share a particle.</summary>
-    [BurstCompile(FloatMode = FloatMode.Deterministic)]
-    public struct ProjectStickBatchJob : IJobParallelFor
-    {
-        [NativeDisableParallelForRestriction] public NativeArray<float3> Positions;
-        [ReadOnly] public NativeArray<float3> PreviousPositions;
-        [ReadOnly] public NativeArray<float> InverseMasses;
-        [ReadOnly] public NativeArray<Stick> Sticks;
-        [NativeDisableParallelForRestriction] public NativeArray<float> Lambdas;
-        public SubstepContext Context;
-        public int Start;
 
         public void Execute(int i) =>
             StickProjection.Project(Start + i, Positions, PreviousPositions, InverseMasses, Sticks, Lambdas, Context);

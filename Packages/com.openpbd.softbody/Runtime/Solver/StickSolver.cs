@@ -12,7 +12,7 @@ namespace OpenPbd.Solver
         public void BeginFrame(VerletParticleSystem system, float frameDt) { }
 
         public void Run(VerletParticleSystem system, in SubstepContext context) =>
-            Job(system, context, 0, system.StickCount).Run();
+            IJobExtensions.Run(Job(system, context, 0, system.StickCount));
 
         public JobHandle Schedule(VerletParticleSystem system, in SubstepContext context, JobHandle dependsOn)
         {
@@ -20,21 +20,11 @@ namespace OpenPbd.Solver
             int parallelBatches = system.BatchCount - (system.LastBatchIsSequential ? 1 : 0);
             for (int b = 0; b < parallelBatches; b++)
             {
-                int start = system.BatchStart(b), count = system.BatchStart(b + 1) - start;
-                var job = new ProjectStickBatchJob
-                {
-                    Positions = system.Positions,
-                    PreviousPositions = system.PreviousPositions,
-                    InverseMasses = system.InverseMasses,
-                    Sticks = system.Sticks,
-                    Lambdas = system.Lambdas,
-                    Context = context,
-                    Start = start,
-                };
-                handle = job.Schedule(count, InnerLoopBatchCount, handle);
+                int start = system.BatchStart(b), end = system.BatchStart(b + 1);
+                handle = IJobParallelForExtensions.Schedule(Job(system, context, start, end), end - start, InnerLoopBatchCount, handle);
             }
             if (system.LastBatchIsSequential)
-                handle = Job(system, context, system.BatchStart(system.BatchCount - 1), system.StickCount).Schedule(handle);
+                handle = IJobExtensions.Schedule(Job(system, context, system.BatchStart(system.BatchCount - 1), system.StickCount), handle);
             return handle;
         }
 
