@@ -34,6 +34,7 @@ public static class AsmdefRules
 
         var asmdefs = AssetTree.Assets(packageRoot).Where(p => p.EndsWith(".asmdef")).ToList();
         var byName = new Dictionary<string, string>();
+        var editorOnlyByName = new Dictionary<string, bool>();
         var parsed = new List<(string path, JsonElement json)>();
         foreach (var path in asmdefs)
         {
@@ -45,6 +46,8 @@ public static class AsmdefRules
             if (string.IsNullOrEmpty(name)) { problems.Add(new Problem("asmdef", rel, "has no name")); continue; }
             if (byName.TryGetValue(name, out var other)) problems.Add(new Problem("asmdef", rel, $"name {name} is also used by {other}"));
             else byName[name] = rel;
+            editorOnlyByName[name] = a.TryGetProperty("includePlatforms", out var inc) && inc.ValueKind == JsonValueKind.Array
+                                     && inc.GetArrayLength() == 1 && inc[0].GetString() == "Editor";
             parsed.Add((path, a));
         }
 
@@ -74,7 +77,7 @@ public static class AsmdefRules
             bool editorOnly = include.Length == 1 && include[0] == "Editor";
             if ((dir == "Editor" || dir.StartsWith("Editor/") || dir == "Tests/Editor") && !editorOnly)
                 Fail("an Editor assembly must have includePlatforms [\"Editor\"]");
-            if (!editorOnly && references.Any(r => byName.TryGetValue(r, out var target) && IsEditorOnly(parsed, target, packageRoot)))
+            if (!editorOnly && references.Any(r => editorOnlyByName.TryGetValue(r, out var target) && target))
                 Fail("a runtime assembly references an Editor-only assembly");
             if (dir.StartsWith("Tests"))
             {
@@ -98,13 +101,5 @@ public static class AsmdefRules
             if (d == null || !owners.Contains(d)) problems.Add(new Problem("asmdef", MetaRules.Rel(packageRoot, cs), ".cs file is under no asmdef or asmref"));
         }
         return problems;
-    }
-
-    static bool IsEditorOnly(List<(string path, JsonElement json)> parsed, string relPath, string packageRoot)
-    {
-        foreach (var (path, a) in parsed)
-            if (MetaRules.Rel(packageRoot, path) == relPath)
-                return a.TryGetProperty("includePlatforms", out var inc) && inc.GetArrayLength() == 1 && inc[0].GetString() == "Editor";
-        return false;
     }
 }
