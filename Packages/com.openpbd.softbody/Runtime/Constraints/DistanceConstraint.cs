@@ -6,7 +6,9 @@ namespace OpenPbd.Constraints
 {
     /// <summary>
     /// The stick: a distance constraint C(xa, xb) = |xa - xb| - L between two particles, with gradient n = (xa - xb) / |xa - xb|
-    /// for a and -n for b. Pure functions on plain data: the solver jobs forward to them and tests call them directly.
+    /// for a and -n for b. The kernels work on the substep's displacements: xa = xa0 + dxa, xb = xb0 + dxb with
+    /// <c>offset</c> = xa0 - xb0 the particles' separation at the start of the substep, and they correct dxa, dxb.
+    /// Pure functions on plain data: the solver jobs forward to them and tests call them directly.
     /// </summary>
     public static class DistanceConstraint
     {
@@ -30,13 +32,15 @@ namespace OpenPbd.Constraints
         /// xa += wa n delta-lambda,  xb -= wb n delta-lambda,  lambda += delta-lambda
         /// </code>
         /// alpha is the compliance (m/N), beta the damping (N s/m), h the substep (s), x_prev the positions at the start of
-        /// the substep. The force the stick exerts is lambda / h^2. Returns delta-lambda (0 when skipped).
+        /// the substep (so x - x_prev is the displacement dx). The force the stick exerts is lambda / h^2.
+        /// Returns delta-lambda (0 when skipped).
         /// </summary>
         [MethodImpl(MethodImplOptions.AggressiveInlining)]
-        public static float ProjectXpbd(ref float3 xa, ref float3 xb, float3 prevA, float3 prevB, float wa, float wb,
+        public static float ProjectXpbd(ref float3 dxa, ref float3 dxb, float3 offset, float wa, float wb,
             float restLength, float compliance, float damping, StickKind kind, float h, ref float lambda)
         {
-            float3 d = xa - xb;
+            float3 relative = dxa - dxb;
+            float3 d = offset + relative;
             float len = math.length(d);
             if (len < MinLength) return 0f;
             float c = len - restLength;
@@ -47,11 +51,10 @@ namespace OpenPbd.Constraints
             float denominator = (1f + gamma) * (wa + wb) + alphaTilde;
             if (denominator < MinDenominator) return 0f;
             float3 n = d * (1f / len);
-            float relativeMotion = math.dot(n, (xa - prevA) - (xb - prevB));
-            float deltaLambda = (-c - alphaTilde * lambda - gamma * relativeMotion) / denominator;
+            float deltaLambda = (-c - alphaTilde * lambda - gamma * math.dot(n, relative)) / denominator;
             lambda += deltaLambda;
-            xa += (wa * deltaLambda) * n;
-            xb -= (wb * deltaLambda) * n;
+            dxa += (wa * deltaLambda) * n;
+            dxb -= (wb * deltaLambda) * n;
             return deltaLambda;
         }
 
@@ -63,9 +66,9 @@ namespace OpenPbd.Constraints
         /// Its effect depends on the substep and iteration counts; see <see cref="EffectiveStiffness"/>.
         /// </summary>
         [MethodImpl(MethodImplOptions.AggressiveInlining)]
-        public static void ProjectPbd(ref float3 xa, ref float3 xb, float wa, float wb, float restLength, float stiffness, StickKind kind)
+        public static void ProjectPbd(ref float3 dxa, ref float3 dxb, float3 offset, float wa, float wb, float restLength, float stiffness, StickKind kind)
         {
-            float3 d = xa - xb;
+            float3 d = offset + (dxa - dxb);
             float len = math.length(d);
             if (len < MinLength) return;
             float c = len - restLength;
@@ -73,8 +76,8 @@ namespace OpenPbd.Constraints
             float w = wa + wb;
             if (w < MinDenominator) return;
             float3 correction = (stiffness * c / (w * len)) * d;
-            xa -= wa * correction;
-            xb += wb * correction;
+            dxa -= wa * correction;
+            dxb += wb * correction;
         }
 
         /// <summary>

@@ -3,17 +3,18 @@ using Unity.Mathematics;
 namespace OpenPbd.Dynamics
 {
     /// <summary>
-    /// A point mass of a <see cref="VerletParticleSystem"/> (the thesis' Particle): its position, its position one
-    /// substep earlier (Verlet keeps velocity implicitly as (Position - PreviousPosition) / h), its mass and the force
-    /// accumulated for the current frame. A pinned particle has inverse mass 0: constraints never move it.
+    /// A point mass of a <see cref="VerletParticleSystem"/> (the thesis' Particle): its position, its velocity, its mass
+    /// and the force accumulated for the current frame. The solver uses the velocity form of Verlet: Velocity is the mean
+    /// velocity over the last substep h, so the thesis' previous position is Position - Velocity h. A pinned particle has
+    /// inverse mass 0: constraints never move it.
     /// </summary>
     public struct Particle
     {
         /// <summary>Position in metres.</summary>
         public float3 Position;
 
-        /// <summary>Position one substep earlier, in metres.</summary>
-        public float3 PreviousPosition;
+        /// <summary>Mean velocity over the last substep, in m/s (previous position = Position - Velocity h).</summary>
+        public float3 Velocity;
 
         /// <summary>Mass in kg (kept for pinned particles too, for energy and reports).</summary>
         public float Mass;

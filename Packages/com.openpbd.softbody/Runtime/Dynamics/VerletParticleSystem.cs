@@ -8,14 +8,16 @@ namespace OpenPbd.Dynamics
 {
     /// <summary>
     /// The thesis' VerletParticleSystem: particles (structure of arrays in native memory), the sticks between them, and
-    /// the pins. Sticks are kept in solver order: the order they were added for <see cref="SolverMode.Sequential"/>, or
+    /// the pins. Between substeps <see cref="Positions"/> and <see cref="Velocities"/> are the state; during a substep the
+    /// constraints correct <see cref="Displacements"/>, the motion since the substep's start (see VerletIntegration). Sticks are kept in solver order: the order they were added for <see cref="SolverMode.Sequential"/>, or
     /// grouped into colour batches for <see cref="SolverMode.Colored"/>; <see cref="Stick.Id"/> keeps the added index.
     /// Dispose it to free the native memory.
     /// </summary>
     public sealed class VerletParticleSystem : IDisposable
     {
         public NativeArray<float3> Positions;
-        public NativeArray<float3> PreviousPositions;
+        public NativeArray<float3> Velocities;
+        public NativeArray<float3> Displacements;
         public NativeArray<float3> Forces;
         public NativeArray<float> Masses;
         public NativeArray<float> InverseMasses;
@@ -48,21 +50,22 @@ namespace OpenPbd.Dynamics
             for (int i = 0; i < n; i++)
             {
                 Check.Finite(particles[i].Position, $"particles[{i}].Position");
-                Check.Finite(particles[i].PreviousPosition, $"particles[{i}].PreviousPosition");
+                Check.Finite(particles[i].Velocity, $"particles[{i}].Velocity");
                 Check.Positive(particles[i].Mass, $"particles[{i}].Mass");
                 Check.Finite(particles[i].Force, $"particles[{i}].Force");
             }
             for (int i = 0; i < sticks.Count; i++) ValidateStick(sticks[i], n, $"sticks[{i}]");
 
             Positions = new NativeArray<float3>(n, Allocator.Persistent);
-            PreviousPositions = new NativeArray<float3>(n, Allocator.Persistent);
+            Velocities = new NativeArray<float3>(n, Allocator.Persistent);
+            Displacements = new NativeArray<float3>(n, Allocator.Persistent);
             Forces = new NativeArray<float3>(n, Allocator.Persistent);
             Masses = new NativeArray<float>(n, Allocator.Persistent);
             InverseMasses = new NativeArray<float>(n, Allocator.Persistent);
             for (int i = 0; i < n; i++)
             {
                 Positions[i] = particles[i].Position;
-                PreviousPositions[i] = particles[i].PreviousPosition;
+                Velocities[i] = particles[i].Velocity;
                 Forces[i] = particles[i].Force;
                 Masses[i] = particles[i].Mass;
                 InverseMasses[i] = pinned[i] ? 0f : 1f / particles[i].Mass;
@@ -103,7 +106,7 @@ namespace OpenPbd.Dynamics
             return new Particle
             {
                 Position = Positions[index],
-                PreviousPosition = PreviousPositions[index],
+                Velocity = Velocities[index],
                 Mass = Masses[index],
                 InverseMass = InverseMasses[index],
                 Force = Forces[index],
@@ -128,15 +131,14 @@ namespace OpenPbd.Dynamics
             Pins[pin] = p;
         }
 
-        /// <summary>Teleports a particle and gives it <paramref name="velocity"/> for substeps of length <paramref name="h"/>.</summary>
-        public void SetState(int index, float3 position, float3 velocity, float h)
+        /// <summary>Teleports a particle and sets its mean velocity over the last substep (m/s).</summary>
+        public void SetState(int index, float3 position, float3 velocity)
         {
             Check.Index(index, ParticleCount, nameof(index));
             Check.Finite(position, nameof(position));
             Check.Finite(velocity, nameof(velocity));
-            Check.Positive(h, nameof(h));
             Positions[index] = position;
-            PreviousPositions[index] = position - velocity * h;
+            Velocities[index] = velocity;
         }
 
         /// <summary>Puts the sticks in the order <paramref name="mode"/> projects them (see <see cref="StickColoring"/>).</summary>
@@ -171,7 +173,8 @@ namespace OpenPbd.Dynamics
         public void Dispose()
         {
             if (Positions.IsCreated) Positions.Dispose();
-            if (PreviousPositions.IsCreated) PreviousPositions.Dispose();
+            if (Velocities.IsCreated) Velocities.Dispose();
+            if (Displacements.IsCreated) Displacements.Dispose();
             if (Forces.IsCreated) Forces.Dispose();
             if (Masses.IsCreated) Masses.Dispose();
             if (InverseMasses.IsCreated) InverseMasses.Dispose();

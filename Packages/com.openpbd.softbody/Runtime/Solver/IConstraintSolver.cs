@@ -5,7 +5,8 @@ namespace OpenPbd.Solver
 {
     /// <summary>
     /// The extension point of the solver loop: a kind of constraint projected once per Gauss-Seidel iteration, after the
-    /// sticks and before the pins (add it with <see cref="SoftbodySimulation.AddConstraintSolver"/>).
+    /// sticks and before the pins (add it with <see cref="SoftbodySimulation.AddConstraintSolver"/>). A projection corrects
+    /// <see cref="VerletParticleSystem.Displacements"/>: a particle is at Positions + Displacements during the substep.
     /// </summary>
     public interface IConstraintSolver
     {

@@ -7,14 +7,14 @@ using Unity.Mathematics;
 
 namespace OpenPbd.Solver
 {
-    /// <summary>Verlet prediction of every free particle (forwards to <see cref="VerletIntegration.Predict"/>).</summary>
+    /// <summary>Verlet prediction of every particle's substep displacement (forwards to <see cref="VerletIntegration.Predict"/>).</summary>
     [BurstCompile(FloatMode = FloatMode.Deterministic)]
     public struct IntegrateJob : IJobParallelFor
     {
-        public NativeArray<float3> Positions;
-        public NativeArray<float3> PreviousPositions;
+        [ReadOnly] public NativeArray<float3> Velocities;
         [ReadOnly] public NativeArray<float3> Forces;
         [ReadOnly] public NativeArray<float> InverseMasses;
+        [WriteOnly] public NativeArray<float3> Displacements;
         public SubstepContext Context;
         public float Drag;
         public float MaxSpeed;
@@ -22,15 +22,27 @@ namespace OpenPbd.Solver
         public void Execute(int i)
         {
             float w = InverseMasses[i];
-            float3 x = Positions[i], xPrev = PreviousPositions[i];
-            if (w == 0f)
-            {
-                PreviousPositions[i] = x; // pinned: its pin sets the position; keep velocity (x - x_prev) / h right
-                return;
-            }
-            VerletIntegration.Predict(ref x, ref xPrev, Context.Gravity + Forces[i] * w, Context.H, Context.HPrevious, Drag, MaxSpeed);
+            Displacements[i] = w == 0f
+                ? float3.zero // pinned: its pin sets the displacement
+                : VerletIntegration.Predict(Velocities[i], Context.Gravity + Forces[i] * w, Context.H, Context.HPrevious, Drag, MaxSpeed);
+        }
+    }
+
+    /// <summary>Ends a substep for every particle (forwards to <see cref="VerletIntegration.Commit"/>).</summary>
+    [BurstCompile(FloatMode = FloatMode.Deterministic)]
+    public struct CommitJob : IJobParallelFor
+    {
+        public NativeArray<float3> Positions;
+        public NativeArray<float3> Velocities;
+        [ReadOnly] public NativeArray<float3> Displacements;
+        public float H;
+
+        public void Execute(int i)
+        {
+            float3 x = Positions[i], v = Velocities[i];
+            VerletIntegration.Commit(ref x, ref v, Displacements[i], H);
             Positions[i] = x;
-            PreviousPositions[i] = xPrev;
+            Velocities[i] = v;
         }
     }
 
@@ -41,8 +53,8 @@ namespace OpenPbd.Solver
     [BurstCompile(FloatMode = FloatMode.Deterministic)]
     public struct ProjectSticksJob : IJob, IJobParallelFor
     {
-        [NativeDisableParallelForRestriction] public NativeArray<float3> Positions;
-        [ReadOnly] public NativeArray<float3> PreviousPositions;
+        [ReadOnly] public NativeArray<float3> Positions;
+        [NativeDisableParallelForRestriction] public NativeArray<float3> Displacements;
         [ReadOnly] public NativeArray<float> InverseMasses;
         [ReadOnly] public NativeArray<Stick> Sticks;
         [NativeDisableParallelForRestriction] public NativeArray<float> Lambdas;
@@ -53,18 +65,19 @@ namespace OpenPbd.Solver
         public void Execute()
         {
             for (int slot = Start; slot < End; slot++)
-                StickProjection.Project(slot, Positions, PreviousPositions, InverseMasses, Sticks, Lambdas, Context);
+                StickProjection.Project(slot, Positions, Displacements, InverseMasses, Sticks, Lambdas, Context);
         }
 
         public void Execute(int i) =>
-            StickProjection.Project(Start + i, Positions, PreviousPositions, InverseMasses, Sticks, Lambdas, Context);
+            StickProjection.Project(Start + i, Positions, Displacements, InverseMasses, Sticks, Lambdas, Context);
     }
 
     /// <summary>Holds every pinned particle at its anchor (forwards to <see cref="PinConstraint.Project"/>).</summary>
     [BurstCompile(FloatMode = FloatMode.Deterministic)]
     public struct ProjectPinsJob : IJob
     {
-        public NativeArray<float3> Positions;
+        [ReadOnly] public NativeArray<float3> Positions;
+        public NativeArray<float3> Displacements;
         [ReadOnly] public NativeArray<Pin> Pins;
 
         public void Execute()
@@ -72,9 +85,9 @@ namespace OpenPbd.Solver
             for (int i = 0; i < Pins.Length; i++)
             {
                 Pin pin = Pins[i];
-                float3 x = Positions[pin.Particle];
-                PinConstraint.Project(ref x, pin.Anchor);
-                Positions[pin.Particle] = x;
+                float3 dx = Displacements[pin.Particle];
+                PinConstraint.Project(ref dx, Positions[pin.Particle], pin.Anchor);
+                Displacements[pin.Particle] = dx;
             }
         }
     }

@@ -14,6 +14,6 @@ namespace OpenPbd.Solver
             Job(system).Schedule(dependsOn);
 
         static ProjectPinsJob Job(VerletParticleSystem system) =>
-            new ProjectPinsJob { Positions = system.Positions, Pins = system.Pins };
+            new ProjectPinsJob { Positions = system.Positions, Displacements = system.Displacements, Pins = system.Pins };
     }
 }

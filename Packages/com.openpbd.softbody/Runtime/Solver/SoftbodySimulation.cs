@@ -7,9 +7,10 @@ using Unity.Mathematics;
 namespace OpenPbd.Solver
 {
     /// <summary>
-    /// The plain C# core a Softbody drives: each frame splits dt into substeps; each substep predicts positions with
-    /// time-corrected Verlet, clears the XPBD multipliers, then runs the Gauss-Seidel iterations, each projecting the
-    /// sticks, then every added <see cref="IConstraintSolver"/>, then the pins. External forces are cleared after the frame.
+    /// The plain C# core a Softbody drives: each frame splits dt into substeps; each substep predicts displacements with
+    /// time-corrected Verlet, clears the XPBD multipliers, runs the Gauss-Seidel iterations, each projecting the sticks,
+    /// then every added <see cref="IConstraintSolver"/>, then the pins, and commits the displacements to positions and
+    /// velocities. External forces are cleared after the frame.
     /// </summary>
     public sealed class SoftbodySimulation : IDisposable
     {
@@ -55,23 +56,22 @@ namespace OpenPbd.Solver
         public int Frame { get; private set; }
 
         /// <summary>
-        /// Gives particle <paramref name="index"/> the velocity <paramref name="velocity"/> (m/s) now, started consistently
-        /// for Verlet under gravity: x_prev = x - v h + g h^2 / 2 with h = <see cref="PreviousSubstep"/>, so that a free
-        /// particle follows x0 + v t + g t^2 / 2 exactly.
+        /// Gives particle <paramref name="index"/> the instantaneous velocity <paramref name="velocity"/> (m/s) now, started
+        /// consistently for Verlet under gravity: the stored mean velocity of the last substep h = <see cref="PreviousSubstep"/>
+        /// is v - g h / 2 (x_prev = x - v h + g h^2 / 2), so a free particle follows x0 + v t + g t^2 / 2 exactly.
         /// </summary>
         public void SetVelocity(int index, float3 velocity)
         {
             Check.Index(index, System.ParticleCount, nameof(index));
             Check.Finite(velocity, nameof(velocity));
-            float h = PreviousSubstep;
-            System.PreviousPositions[index] = System.Positions[index] - velocity * h + m_Settings.Gravity * (0.5f * h * h);
+            System.Velocities[index] = velocity - m_Settings.Gravity * (0.5f * PreviousSubstep);
         }
 
-        /// <summary>The implicit Verlet velocity (x - x_prev) / h: the mean velocity over the last substep (m/s).</summary>
+        /// <summary>The Verlet velocity (x - x_prev) / h: the mean velocity over the last substep (m/s).</summary>
         public float3 Velocity(int index)
         {
             Check.Index(index, System.ParticleCount, nameof(index));
-            return VerletIntegration.Velocity(System.Positions[index], System.PreviousPositions[index], PreviousSubstep);
+            return System.Velocities[index];
         }
 
         /// <summary>Adds a constraint kind, projected after the sticks and before the pins in each iteration.</summary>
@@ -104,8 +104,8 @@ namespace OpenPbd.Solver
                 context.HPrevious = PreviousSubstep;
                 var integrate = new IntegrateJob
                 {
-                    Positions = System.Positions,
-                    PreviousPositions = System.PreviousPositions,
+                    Velocities = System.Velocities,
+                    Displacements = System.Displacements,
                     Forces = System.Forces,
                     InverseMasses = System.InverseMasses,
                     Context = context,
@@ -113,12 +113,14 @@ namespace OpenPbd.Solver
                     MaxSpeed = m_Settings.MaxSpeed,
                 };
                 var clear = new ClearLambdasJob { Lambdas = System.Lambdas };
+                var commit = new CommitJob { Positions = System.Positions, Velocities = System.Velocities, Displacements = System.Displacements, H = step.H };
                 if (parallel)
                 {
                     handle = integrate.Schedule(System.ParticleCount, 1024, handle);
                     handle = clear.Schedule(handle);
                     for (int it = 0; it < m_Settings.Iterations; it++)
                         foreach (var solver in m_Solvers) handle = solver.Schedule(System, context, handle);
+                    handle = commit.Schedule(System.ParticleCount, 1024, handle);
                 }
                 else
                 {
@@ -126,6 +128,7 @@ namespace OpenPbd.Solver
                     clear.Run();
                     for (int it = 0; it < m_Settings.Iterations; it++)
                         foreach (var solver in m_Solvers) solver.Run(System, context);
+                    commit.Run(System.ParticleCount);
                 }
                 PreviousSubstep = step.H;
             }

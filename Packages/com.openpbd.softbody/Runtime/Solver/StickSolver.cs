@@ -31,7 +31,7 @@ namespace OpenPbd.Solver
         static ProjectSticksJob Job(VerletParticleSystem system, in SubstepContext context, int start, int end) => new ProjectSticksJob
         {
             Positions = system.Positions,
-            PreviousPositions = system.PreviousPositions,
+            Displacements = system.Displacements,
             InverseMasses = system.InverseMasses,
             Sticks = system.Sticks,
             Lambdas = system.Lambdas,

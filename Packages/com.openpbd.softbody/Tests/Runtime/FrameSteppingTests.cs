@@ -16,8 +16,8 @@ namespace OpenPbd.Tests
         {
             var particles = new[]
             {
-                new Particle { Position = float3.zero, PreviousPosition = float3.zero, Mass = 1f },
-                new Particle { Position = new float3(1f, 0f, 0f), PreviousPosition = new float3(1f, 0f, 0f), Mass = 1f },
+                new Particle { Position = float3.zero, Mass = 1f },
+                new Particle { Position = new float3(1f, 0f, 0f), Mass = 1f },
             };
             var sticks = new[] { new Stick { A = 0, B = 1, RestLength = 1f, Model = StickModel.Xpbd, Stiffness = 1f } };
             using var sim = new SoftbodySimulation(new VerletParticleSystem(particles, sticks, new[] { new Pin { Particle = 0 } }), SolverSettings.Default);

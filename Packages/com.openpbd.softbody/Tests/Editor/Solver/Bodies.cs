@@ -9,7 +9,7 @@ namespace OpenPbd.Editor.Tests.Solver
     static class Bodies
     {
         public static Particle At(float3 position, float mass = 1f) =>
-            new Particle { Position = position, PreviousPosition = position, Mass = mass };
+            new Particle { Position = position, Mass = mass };
 
         public static Stick Xpbd(int a, int b, float rest, float compliance, float damping = 0f, StickKind kind = StickKind.Bilateral) =>
             new Stick { A = a, B = b, RestLength = rest, Compliance = compliance, Damping = damping, Kind = kind, Model = StickModel.Xpbd, Stiffness = 1f };

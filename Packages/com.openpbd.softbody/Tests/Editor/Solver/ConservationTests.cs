@@ -19,7 +19,6 @@ namespace OpenPbd.Editor.Tests.Solver
 
         [TestCase(SolverMode.Sequential)]
         [TestCase(SolverMode.Colored)]
-        [Ignore("Open in issue 3: float32 rounding of absolute positions leaks into the implicit Verlet velocity (about 1e-3 relative over 600 frames); needs the displacement/velocity form")]
         public void FreeSpinningBodyOfUnequalMassesConservesLinearMomentum(SolverMode mode)
         {
             var particles = new[]

@@ -50,13 +50,11 @@ namespace OpenPbd.Editor.Tests.Solver
         }
 
         [Test]
-        [Ignore("Open in issue 3: float32 Verlet on absolute positions drifts ~1e-2 m over this throw (rounding of x becomes velocity error ulp/h, amplified by the h/h_prev rescale); needs the displacement/velocity form")]
         public void VariableFrameTimeKeepsTheParabola()
         {
             // Frame dts alternate 1/30 and 1/144 s; time-corrected Verlet is exact for constant acceleration, so the
-            // only error left is float rounding of the positions: each rounding (ulp(x)/2 ~ 2e-7 m here) becomes a velocity
-            // error of ulp/(2h), random-walking over the ~400 substeps of h = 1/576 or 1/120 s: bound 3e-3 m over this 2 s,
-            // 6 m throw (the displacement form planned in issue 3 removes it). A first-order dt change would be off by ~1e-2 m.
+            // only error left is float rounding of x += dx (ulp(x) / 2 per substep, a random walk that the velocity form keeps
+            // out of the velocity): bound 1e-4 m over this 2 s, 6 m throw. A first-order dt change would be off by ~1e-2 m.
             using var sim = Single(new float3(0f, 1f, 0f), 1f / 60f, 4);
             var v0 = new float3(6f, 9f, 0f);
             sim.SetVelocity(0, v0);
@@ -67,8 +65,8 @@ namespace OpenPbd.Editor.Tests.Solver
                 sim.Step(dt);
                 t += dt;
                 var x = sim.System.Positions[0];
-                Assert.That(x.x, Is.EqualTo(v0.x * t).Within(3e-3), $"frame {frame}");
-                Assert.That(x.y, Is.EqualTo(1.0 + v0.y * t + 0.5 * G * t * t).Within(3e-3), $"frame {frame}");
+                Assert.That(x.x, Is.EqualTo(v0.x * t).Within(1e-4), $"frame {frame}");
+                Assert.That(x.y, Is.EqualTo(1.0 + v0.y * t + 0.5 * G * t * t).Within(1e-4), $"frame {frame}");
             }
             Assert.That(sim.Velocity(0).y, Is.EqualTo(v0.y + G * t).Within(0.5 * -G * sim.PreviousSubstep + 1e-3),
                 "the implicit Verlet velocity lags half a substep");

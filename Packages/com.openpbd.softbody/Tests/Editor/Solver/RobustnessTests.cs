@@ -14,7 +14,7 @@ namespace OpenPbd.Editor.Tests.Solver
             for (int i = 0; i < s.ParticleCount; i++)
             {
                 Assert.That(math.all(math.isfinite(s.Positions[i])), Is.True, $"position {i}");
-                Assert.That(math.all(math.isfinite(s.PreviousPositions[i])), Is.True, $"previous position {i}");
+                Assert.That(math.all(math.isfinite(s.Velocities[i])), Is.True, $"velocity {i}");
             }
             for (int i = 0; i < s.StickCount; i++) Assert.That(math.isfinite(s.Lambdas[i]), Is.True, $"lambda {i}");
         }

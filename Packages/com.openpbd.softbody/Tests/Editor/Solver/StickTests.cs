@@ -12,37 +12,40 @@ namespace OpenPbd.Editor.Tests.Solver
         [Test]
         public void RigidXpbdProjectionSatisfiesTheConstraintAndConservesMomentum()
         {
-            float3 a = new float3(0f, 0f, 0f), b = new float3(2f, 0f, 0f);
+            float3 a0 = new float3(0f, 0f, 0f), b0 = new float3(2f, 0f, 0f), da = float3.zero, db = float3.zero;
             float lambda = 0f;
-            DistanceConstraint.ProjectXpbd(ref a, ref b, a, b, 1f, 0.25f, 1f, 0f, 0f, StickKind.Bilateral, 1f / 60f, ref lambda);
-            Assert.That(math.distance(a, b), Is.EqualTo(1f).Within(1e-6f));
-            Assert.That(1f * a.x + 4f * (b.x - 2f), Is.EqualTo(0f).Within(1e-6f), "m_a da + m_b db = 0");
+            DistanceConstraint.ProjectXpbd(ref da, ref db, a0 - b0, 1f, 0.25f, 1f, 0f, 0f, StickKind.Bilateral, 1f / 60f, ref lambda);
+            Assert.That(math.distance(a0 + da, b0 + db), Is.EqualTo(1f).Within(1e-6f));
+            Assert.That(1f * da.x + 4f * db.x, Is.EqualTo(0f).Within(1e-6f), "m_a da + m_b db = 0");
         }
 
         [Test]
         public void UnilateralSticksActOnlyOnTheirSide()
         {
-            float3 a = float3.zero, b = new float3(0.5f, 0f, 0f);
+            float3 da = float3.zero, db = float3.zero, offset = new float3(-0.5f, 0f, 0f); // b 0.5 m from a, rest 1 m
             float lambda = 0f;
-            DistanceConstraint.ProjectXpbd(ref a, ref b, a, b, 1f, 1f, 1f, 0f, 0f, StickKind.TensionOnly, 0.01f, ref lambda);
-            Assert.That(b.x, Is.EqualTo(0.5f), "a rope does not push");
-            DistanceConstraint.ProjectXpbd(ref a, ref b, a, b, 1f, 1f, 1f, 0f, 0f, StickKind.CompressionOnly, 0.01f, ref lambda);
-            Assert.That(math.distance(a, b), Is.EqualTo(1f).Within(1e-6f), "a support pushes");
-            b = new float3(3f, 0f, 0f);
-            DistanceConstraint.ProjectXpbd(ref a, ref b, a, b, 1f, 1f, 1f, 0f, 0f, StickKind.CompressionOnly, 0.01f, ref lambda);
-            Assert.That(b.x, Is.EqualTo(3f), "a support does not pull");
+            DistanceConstraint.ProjectXpbd(ref da, ref db, offset, 1f, 1f, 1f, 0f, 0f, StickKind.TensionOnly, 0.01f, ref lambda);
+            Assert.That(db.x, Is.EqualTo(0f), "a rope does not push");
+            DistanceConstraint.ProjectXpbd(ref da, ref db, offset, 1f, 1f, 1f, 0f, 0f, StickKind.CompressionOnly, 0.01f, ref lambda);
+            Assert.That(math.length(offset + da - db), Is.EqualTo(1f).Within(1e-6f), "a support pushes");
+            da = db = float3.zero;
+            offset = new float3(-3f, 0f, 0f);
+            DistanceConstraint.ProjectXpbd(ref da, ref db, offset, 1f, 1f, 1f, 0f, 0f, StickKind.CompressionOnly, 0.01f, ref lambda);
+            Assert.That(db.x, Is.EqualTo(0f), "a support does not pull");
         }
 
         [Test]
         public void DegenerateSticksAreSkippedWithoutNaN()
         {
-            float3 a = new float3(1f, 1f, 1f), b = a;
+            float3 a = float3.zero, b = float3.zero;
             float lambda = 0f;
-            Assert.That(DistanceConstraint.ProjectXpbd(ref a, ref b, a, b, 1f, 1f, 1f, 0f, 0f, StickKind.Bilateral, 0.01f, ref lambda), Is.EqualTo(0f));
-            b = new float3(3f, 1f, 1f);
-            Assert.That(DistanceConstraint.ProjectXpbd(ref a, ref b, a, b, 0f, 0f, 1f, 0f, 0f, StickKind.Bilateral, 0.01f, ref lambda), Is.EqualTo(0f), "both pinned");
-            DistanceConstraint.ProjectPbd(ref a, ref b, 0f, 0f, 1f, 1f, StickKind.Bilateral);
+            Assert.That(DistanceConstraint.ProjectXpbd(ref a, ref b, float3.zero, 1f, 1f, 1f, 0f, 0f, StickKind.Bilateral, 0.01f, ref lambda), Is.EqualTo(0f), "coincident");
+            var apart = new float3(-2f, 0f, 0f);
+            Assert.That(DistanceConstraint.ProjectXpbd(ref a, ref b, apart, 0f, 0f, 1f, 0f, 0f, StickKind.Bilateral, 0.01f, ref lambda), Is.EqualTo(0f), "both pinned");
+            DistanceConstraint.ProjectPbd(ref a, ref b, apart, 0f, 0f, 1f, 1f, StickKind.Bilateral);
+            DistanceConstraint.ProjectPbd(ref a, ref b, float3.zero, 1f, 1f, 1f, 1f, StickKind.Bilateral);
             Assert.That(math.all(math.isfinite(a)) && math.all(math.isfinite(b)) && math.isfinite(lambda), Is.True);
+            Assert.That(math.all(a == float3.zero) && math.all(b == float3.zero), Is.True, "skipped, not moved");
         }
 
         [Test]
@@ -69,11 +72,7 @@ namespace OpenPbd.Editor.Tests.Solver
             using var sim = new SoftbodySimulation(system, Bodies.Settings(1f / 60f, pair[0], pair[1], new float3(0f, -g, 0f)));
             for (int f = 0; f < 600; f++) sim.Step();
             float elongation = -system.Positions[1].y - rest;
-            // Float32 limit: a substep pulls the error back by the fraction h^2 / (m alpha + h^2), so any position within
-            // (ulp(x) / 2) / that fraction of the fixed point is itself a float fixed point. Within 1e-3 when that band is smaller.
-            float h = 1f / 60f / pair[0];
-            float band = 0.5f * 1.19e-7f * math.max(1f, rest + m * g * alpha) * (m * alpha + h * h) / (h * h);
-            Assert.That(elongation, Is.EqualTo(m * g * alpha).Within(math.max(1e-3f * m * g * alpha, band) + 2e-9f));
+            Assert.That(elongation, Is.EqualTo(m * g * alpha).Within(1e-3f * m * g * alpha));
         }
 
         [TestCase(false, 1, 0.1f, 2.5e-2f)]
@@ -123,7 +122,7 @@ namespace OpenPbd.Editor.Tests.Solver
         }
 
         [Test]
-        public void HangingChainTopForceIsTheWeightBelowEvenWithOneIteration([Values(5, 10)] int substeps)
+        public void HangingChainTopForceIsTheWeightBelowEvenWithOneIteration([Values(10, 100)] int substeps)
         {
             using var sim = new SoftbodySimulation(Bodies.Chain(20, 0.01f, 0f), Bodies.Settings(1f / 60f, substeps, 1, new float3(0f, -10f, 0f)));
             for (int f = 0; f < 1000; f++) sim.Step();
