@@ -1,0 +1,66 @@
+using System;
+using System.Collections.Generic;
+using System.Diagnostics;
+using OpenPbd.Dynamics;
+using OpenPbd.Solver;
+using Unity.Jobs.LowLevel.Unsafe;
+
+namespace OpenPbd.Cli
+{
+    /// <summary>
+    /// openpbd bench: ns per stick projection on the C reference's problems, sequential (natural order) and in colour
+    /// batches on one thread and on all threads. Quick medians; DotNet/OpenPbd.Benchmarks measures the same with BenchmarkDotNet.
+    /// </summary>
+    static class BenchCommand
+    {
+        public static int Run(IEnumerable<string> args)
+        {
+            var o = new Options(args, "seconds");
+            float seconds = o.PositiveFloat("seconds") ?? 0.5f;
+            Console.WriteLine($"{"problem",-14} {"sticks",8} {"sequential",12} {"colored x1",12} {"colored all",12}  ns per stick projection (median of 5)");
+            foreach (var (name, make) in new (string, Func<VerletParticleSystem>)[]
+                     { ("chain 1000", () => BenchProblems.Chain()), ("cloth 64x64", () => BenchProblems.Cloth(64)), ("cloth 512x512", () => BenchProblems.Cloth(512)) })
+            {
+                using var system = make();
+                double seq = Measure(system, SolverMode.Sequential, JobsUtility.JobWorkerCount, seconds);
+                double one = Measure(system, SolverMode.Colored, 0, seconds);
+                double all = Measure(system, SolverMode.Colored, JobsUtility.JobWorkerMaximumCount, seconds);
+                Console.WriteLine($"{name,-14} {system.StickCount,8} {seq,12:F2} {one,12:F2} {all,12:F2}");
+            }
+            return 0;
+        }
+
+        /// <summary>Median over 5 runs of about <paramref name="seconds"/> / 5 each of one stick sweep per repetition.</summary>
+        public static double Measure(VerletParticleSystem system, SolverMode mode, int workers, float seconds)
+        {
+            int saved = JobsUtility.JobWorkerCount;
+            JobsUtility.JobWorkerCount = workers;
+            try
+            {
+                system.OrderSticks(mode);
+                var solver = new StickSolver();
+                var context = new SubstepContext { H = BenchProblems.H, HPrevious = BenchProblems.H, Iterations = 1 };
+                void Sweep()
+                {
+                    if (mode == SolverMode.Sequential) solver.Run(system, context);
+                    else solver.Schedule(system, context, default).Complete();
+                }
+                Sweep();
+                var clock = Stopwatch.StartNew();
+                int reps = 0;
+                while (clock.Elapsed.TotalSeconds < seconds / 10) { Sweep(); reps++; }
+                reps = Math.Max(1, reps * 2);
+                var samples = new double[5];
+                for (int s = 0; s < samples.Length; s++)
+                {
+                    clock.Restart();
+                    for (int r = 0; r < reps; r++) Sweep();
+                    samples[s] = clock.Elapsed.TotalMilliseconds * 1e6 / ((double)reps * system.StickCount);
+                }
+                Array.Sort(samples);
+                return samples[2];
+            }
+            finally { JobsUtility.JobWorkerCount = saved; }
+        }
+    }
+}

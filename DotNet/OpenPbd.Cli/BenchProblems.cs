@@ -1,0 +1,49 @@
+using System.Collections.Generic;
+using OpenPbd.Dynamics;
+using Unity.Mathematics;
+
+namespace OpenPbd.Cli
+{
+    /// <summary>
+    /// The problems of the C reference benchmark (../shared/bench/pbdbench.c), built the same way: XPBD sticks of rest
+    /// 0.01 m and compliance 1e-6 m/N at h = 1/60/20 s; a 1000-particle chain with particle 0 pinned, and G x G cloths of
+    /// structural sticks with row 0 pinned, sticks in natural (row-major, horizontal then vertical) order.
+    /// </summary>
+    public static class BenchProblems
+    {
+        public const float H = 1f / 60f / 20f;
+        const float Rest = 0.01f, Compliance = 1e-6f;
+
+        static Stick Link(int a, int b) => new Stick { A = a, B = b, RestLength = Rest, Compliance = Compliance, Model = StickModel.Xpbd, Stiffness = 1f };
+
+        public static VerletParticleSystem Chain(int n = 1000)
+        {
+            var particles = new List<Particle>();
+            var sticks = new List<Stick>();
+            for (int i = 0; i < n; i++) particles.Add(new Particle { Position = new float3(0.011f * i, 0.001f * (i % 7), 0f), Mass = 1f });
+            for (int i = 0; i + 1 < n; i++) sticks.Add(Link(i, i + 1));
+            return new VerletParticleSystem(particles, sticks, new[] { new Pin { Particle = 0, Anchor = particles[0].Position } });
+        }
+
+        public static VerletParticleSystem Cloth(int g)
+        {
+            var particles = new List<Particle>();
+            var sticks = new List<Stick>();
+            var pins = new List<Pin>();
+            for (int j = 0; j < g; j++)
+                for (int i = 0; i < g; i++)
+                {
+                    var p = new float3(0.0101f * i, 0.0003f * ((i * 7 + j * 3) % 5), 0.0099f * j);
+                    if (j == 0) pins.Add(new Pin { Particle = particles.Count, Anchor = p });
+                    particles.Add(new Particle { Position = p, Mass = 1f });
+                }
+            for (int k = 0; k < g * g; k++)
+            {
+                int i = k % g, j = k / g;
+                if (i < g - 1) sticks.Add(Link(k, k + 1));
+                if (j < g - 1) sticks.Add(Link(k, k + g));
+            }
+            return new VerletParticleSystem(particles, sticks, pins);
+        }
+    }
+}

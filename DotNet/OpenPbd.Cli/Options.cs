@@ -1,0 +1,50 @@
+using System;
+using System.Collections.Generic;
+using System.Globalization;
+
+namespace OpenPbd.Cli
+{
+    /// <summary>Positional arguments and --name value options; a bad or unknown option is a UsageException.</summary>
+    sealed class Options
+    {
+        readonly Dictionary<string, string> m_Values = new Dictionary<string, string>();
+        public readonly List<string> Positional = new List<string>();
+
+        public Options(IEnumerable<string> args, params string[] known)
+        {
+            using var e = args.GetEnumerator();
+            while (e.MoveNext())
+            {
+                var a = e.Current;
+                if (!a.StartsWith("--")) { Positional.Add(a); continue; }
+                var name = a.Substring(2);
+                if (Array.IndexOf(known, name) < 0) throw new UsageException($"unknown option {a}");
+                if (!e.MoveNext()) throw new UsageException($"{a} needs a value");
+                m_Values[name] = e.Current;
+            }
+        }
+
+        public string String(string name) => m_Values.TryGetValue(name, out var v) ? v : null;
+
+        public int? Int(string name, int min)
+        {
+            if (!m_Values.TryGetValue(name, out var v)) return null;
+            if (!int.TryParse(v, NumberStyles.Integer, CultureInfo.InvariantCulture, out int i) || i < min)
+                throw new UsageException($"--{name} must be an integer >= {min}, got '{v}'");
+            return i;
+        }
+
+        public float? PositiveFloat(string name)
+        {
+            if (!m_Values.TryGetValue(name, out var v)) return null;
+            if (!float.TryParse(v, NumberStyles.Float, CultureInfo.InvariantCulture, out float f) || !(f > 0f) || float.IsInfinity(f))
+                throw new UsageException($"--{name} must be a positive number, got '{v}'");
+            return f;
+        }
+    }
+
+    sealed class UsageException : Exception
+    {
+        public UsageException(string message) : base(message) { }
+    }
+}

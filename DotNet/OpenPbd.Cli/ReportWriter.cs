@@ -1,0 +1,81 @@
+using System;
+using System.Collections.Generic;
+using System.IO;
+using System.Text.Json;
+using OpenPbd.Diagnostics;
+using OpenPbd.Solver;
+
+namespace OpenPbd.Cli
+{
+    /// <summary>
+    /// The --report file: {"file", "settings", "frames": [{"frame", "time", "kinetic", "gravitational", "elastic",
+    /// "maxStrain", "particles": [{"id", "position", "velocity"}]}]}, written as the run goes.
+    /// </summary>
+    sealed class ReportWriter : IDisposable
+    {
+        readonly FileStream m_Stream;
+        readonly Utf8JsonWriter m_Json;
+
+        public ReportWriter(string path, string file, SolverSettings s, int frames, int every)
+        {
+            m_Stream = File.Create(path);
+            m_Json = new Utf8JsonWriter(m_Stream, new JsonWriterOptions { Indented = false });
+            m_Json.WriteStartObject();
+            m_Json.WriteString("file", file);
+            m_Json.WriteStartObject("settings");
+            m_Json.WriteNumber("dt", s.Dt);
+            m_Json.WriteNumber("substeps", s.Substeps);
+            m_Json.WriteNumber("iterations", s.Iterations);
+            Vector("gravity", s.Gravity.x, s.Gravity.y, s.Gravity.z);
+            m_Json.WriteNumber("drag", s.Drag);
+            m_Json.WriteNumber("maxSpeed", s.MaxSpeed);
+            m_Json.WriteString("mode", s.Mode == SolverMode.Colored ? "colored" : "sequential");
+            m_Json.WriteNumber("frames", frames);
+            m_Json.WriteNumber("every", every);
+            m_Json.WriteEndObject();
+            m_Json.WriteStartArray("frames");
+        }
+
+        public void Frame(SoftbodySimulation sim, IReadOnlyList<string> ids, EnergyReport e)
+        {
+            m_Json.WriteStartObject();
+            m_Json.WriteNumber("frame", sim.Frame);
+            m_Json.WriteNumber("time", sim.Time);
+            m_Json.WriteNumber("kinetic", e.Kinetic);
+            m_Json.WriteNumber("gravitational", e.Gravitational);
+            m_Json.WriteNumber("elastic", e.Elastic);
+            m_Json.WriteNumber("maxStrain", e.MaxStrain);
+            m_Json.WriteStartArray("particles");
+            for (int i = 0; i < sim.System.ParticleCount; i++)
+            {
+                var x = sim.System.Positions[i];
+                var v = sim.Velocity(i);
+                m_Json.WriteStartObject();
+                m_Json.WriteString("id", ids[i]);
+                Vector("position", x.x, x.y, x.z);
+                Vector("velocity", v.x, v.y, v.z);
+                m_Json.WriteEndObject();
+            }
+            m_Json.WriteEndArray();
+            m_Json.WriteEndObject();
+            m_Json.Flush();
+        }
+
+        void Vector(string name, float x, float y, float z)
+        {
+            m_Json.WriteStartArray(name);
+            m_Json.WriteNumberValue(x);
+            m_Json.WriteNumberValue(y);
+            m_Json.WriteNumberValue(z);
+            m_Json.WriteEndArray();
+        }
+
+        public void Dispose()
+        {
+            m_Json.WriteEndArray();
+            m_Json.WriteEndObject();
+            m_Json.Dispose();
+            m_Stream.Dispose();
+        }
+    }
+}

@@ -1,0 +1,103 @@
+using System;
+using System.Collections.Generic;
+using System.Diagnostics;
+using System.IO;
+using System.Linq;
+using OpenPbd.Diagnostics;
+using OpenPbd.IO;
+using OpenPbd.Solver;
+
+namespace OpenPbd.Cli
+{
+    /// <summary>openpbd simulate: runs a particle configuration headless and summarises speed and accuracy.</summary>
+    static class SimulateCommand
+    {
+        public const string DefaultFile = "Assets/Resources/OpenPbd/clothesline.json";
+
+        public static int Run(IEnumerable<string> args)
+        {
+            var o = new Options(args, "frames", "dt", "substeps", "iterations", "mode", "report", "every");
+            if (o.Positional.Count > 1) throw new UsageException("simulate takes one file");
+            string file = o.Positional.Count == 1 ? o.Positional[0] : FindDefaultFile();
+            int frames = o.Int("frames", 1) ?? 600;
+            int every = o.Int("every", 1) ?? 10;
+
+            var read = ParticleConfigReader.ReadFile(file);
+            foreach (var w in read.Warnings) Console.Error.WriteLine("warning: " + w);
+            foreach (var e in read.Errors) Console.Error.WriteLine("error: " + e);
+            if (!read.Succeeded) return 1;
+            var config = read.Config;
+            var settings = config.Solver;
+            settings.Dt = o.PositiveFloat("dt") ?? settings.Dt;
+            settings.Substeps = o.Int("substeps", 1) ?? settings.Substeps;
+            settings.Iterations = o.Int("iterations", 1) ?? settings.Iterations;
+            var mode = o.String("mode");
+            if (mode == "sequential") settings.Mode = SolverMode.Sequential;
+            else if (mode == "colored") settings.Mode = SolverMode.Colored;
+            else if (mode != null) throw new UsageException($"--mode must be sequential or colored, got '{mode}'");
+            config.Solver = settings;
+
+            using var sim = config.CreateSimulation();
+            using var report = o.String("report") is string path ? new ReportWriter(path, file, settings, frames, every) : null;
+            var start = Energy.Measure(sim.System, settings.Gravity, sim.PreviousSubstep);
+            report?.Frame(sim, config.ParticleIds, start);
+            var frameMs = new double[frames];
+            long projections = 0;
+            float maxStrain = start.MaxStrain;
+            var progress = Stopwatch.StartNew();
+            var clock = new Stopwatch();
+            for (int f = 0; f < frames; f++)
+            {
+                clock.Restart();
+                var step = sim.Step();
+                clock.Stop();
+                frameMs[f] = clock.Elapsed.TotalMilliseconds;
+                projections += (long)step.Substeps * settings.Iterations * (sim.System.StickCount + sim.System.Pins.Length);
+                bool reported = report != null && (f + 1) % every == 0;
+                if (reported || f == frames - 1)
+                {
+                    var e = Energy.Measure(sim.System, settings.Gravity, sim.PreviousSubstep);
+                    maxStrain = Math.Max(maxStrain, e.MaxStrain);
+                    if (reported) report.Frame(sim, config.ParticleIds, e);
+                }
+                if (progress.ElapsedMilliseconds > 1000)
+                {
+                    Console.Error.Write($"\rframe {f + 1}/{frames}");
+                    progress.Restart();
+                }
+            }
+            Console.Error.Write("\r                              \r");
+            var end = Energy.Measure(sim.System, settings.Gravity, sim.PreviousSubstep);
+            double totalMs = frameMs.Sum();
+            double drift = end.Total - start.Total;
+            Console.WriteLine($"file        {file}");
+            Console.WriteLine($"particles   {sim.System.ParticleCount}   sticks {sim.System.StickCount}   pins {sim.System.Pins.Length}");
+            Console.WriteLine($"frames      {frames} x {settings.Dt:G4} s, {settings.Substeps} substeps x {settings.Iterations} iterations, {settings.Mode}");
+            Console.WriteLine($"time        median {Median(frameMs):F4} ms/frame, {1e6 * totalMs / Math.Max(1, projections):F1} ns per constraint projection");
+            Console.WriteLine($"max strain  {maxStrain:G4}");
+            Console.WriteLine($"energy      start {start.Total:G6} J, end {end.Total:G6} J, drift {drift:G4} J ({(Math.Abs(start.Total) > 0 ? drift / Math.Abs(start.Total) : 0):P3})");
+            if (report != null) Console.WriteLine($"report      {o.String("report")}");
+            return 0;
+        }
+
+        static double Median(double[] values)
+        {
+            var sorted = (double[])values.Clone();
+            Array.Sort(sorted);
+            int n = sorted.Length;
+            return n % 2 == 1 ? sorted[n / 2] : 0.5 * (sorted[n / 2 - 1] + sorted[n / 2]);
+        }
+
+        /// <summary>The default sample, found from the working directory or the program's folder upwards.</summary>
+        static string FindDefaultFile()
+        {
+            foreach (var start in new[] { Directory.GetCurrentDirectory(), AppContext.BaseDirectory })
+                for (var d = new DirectoryInfo(start); d != null; d = d.Parent)
+                {
+                    var candidate = Path.Combine(d.FullName, DefaultFile);
+                    if (File.Exists(candidate)) return candidate;
+                }
+            throw new UsageException($"no file given and {DefaultFile} not found above {Directory.GetCurrentDirectory()}");
+        }
+    }
+}

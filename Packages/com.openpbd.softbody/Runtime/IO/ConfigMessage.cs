@@ -1,0 +1,33 @@
+namespace OpenPbd.IO
+{
+    /// <summary>An error or warning about a particle configuration, with where it is: source, JSON path, line and column.</summary>
+    public sealed class ConfigMessage
+    {
+        public ConfigMessage(string source, string path, int line, int column, string message)
+        {
+            Source = source;
+            Path = path;
+            Line = line;
+            Column = column;
+            Message = message;
+        }
+
+        /// <summary>The file name or label the text came from.</summary>
+        public string Source { get; }
+
+        /// <summary>JSON path of the offending value, e.g. <c>sticks[3].b</c> (empty for the document).</summary>
+        public string Path { get; }
+
+        /// <summary>1-based line, 0 when unknown.</summary>
+        public int Line { get; }
+
+        /// <summary>1-based column, 0 when unknown.</summary>
+        public int Column { get; }
+
+        public string Message { get; }
+
+        /// <summary><c>source(line,column): path: message</c>, the form compilers and Unity's console link to.</summary>
+        public override string ToString() =>
+            $"{Source}({Line},{Column}): {(string.IsNullOrEmpty(Path) ? "" : Path + ": ")}{Message}";
+    }
+}

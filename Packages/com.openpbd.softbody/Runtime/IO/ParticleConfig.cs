@@ -1,0 +1,27 @@
+using System.Collections.Generic;
+using OpenPbd.Dynamics;
+using OpenPbd.Solver;
+
+namespace OpenPbd.IO
+{
+    /// <summary>
+    /// A particle graph as read from a configuration file: solver settings, particles (with their ids), sticks and pins.
+    /// Particle velocities are the instantaneous velocities of the file.
+    /// </summary>
+    public sealed class ParticleConfig
+    {
+        public SolverSettings Solver;
+        public readonly List<string> ParticleIds = new List<string>();
+        public readonly List<Particle> Particles = new List<Particle>();
+        public readonly List<Stick> Sticks = new List<Stick>();
+        public readonly List<Pin> Pins = new List<Pin>();
+
+        /// <summary>A new simulation of this graph; each particle starts with its velocity, consistently for Verlet.</summary>
+        public SoftbodySimulation CreateSimulation()
+        {
+            var simulation = new SoftbodySimulation(new VerletParticleSystem(Particles, Sticks, Pins), Solver);
+            for (int i = 0; i < Particles.Count; i++) simulation.SetVelocity(i, Particles[i].Velocity);
+            return simulation;
+        }
+    }
+}
