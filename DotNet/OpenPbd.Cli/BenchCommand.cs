@@ -39,7 +39,7 @@ namespace OpenPbd.Cli
             {
                 system.OrderSticks(mode);
                 var solver = new StickSolver();
-                var context = new SubstepContext { H = BenchProblems.H, HPrevious = BenchProblems.H, Iterations = 1 };
+                var context = new SubstepContext { H = BenchProblems.H, InvH = 1f / BenchProblems.H, HPrevious = BenchProblems.H, Iterations = 1 };
                 void Sweep()
                 {
                     if (mode == SolverMode.Sequential) solver.Run(system, context);

@@ -11,8 +11,10 @@ namespace Unity.Collections
 {
     /// <summary>
     /// Shim of Unity.Collections.NativeArray&lt;T&gt;: a fixed-length array in unmanaged memory, freed by Dispose.
-    /// Like Unity with collection checks on, it rejects managed element types, bad lengths and allocators,
-    /// out-of-range indices (IndexOutOfRangeException) and use after Dispose (ObjectDisposedException).
+    /// Like Unity with collection checks on (ENABLE_UNITY_COLLECTIONS_CHECKS, defined except in the Bench configuration,
+    /// as Unity defines it in the Editor but not in player builds), it rejects out-of-range indices
+    /// (IndexOutOfRangeException) and use after Dispose (ObjectDisposedException); it always rejects managed element
+    /// types, bad lengths and allocators.
     /// Copies of the struct share the same memory, as in Unity, so a job struct sees the caller's data.
     /// </summary>
     [DebuggerDisplay("Length = {Length}")]
@@ -57,13 +59,17 @@ namespace Unity.Collections
             [MethodImpl(MethodImplOptions.AggressiveInlining)]
             get
             {
+#if ENABLE_UNITY_COLLECTIONS_CHECKS
                 if ((uint)index >= (uint)m_Length || m_Lifetime.Disposed) ThrowIndex(index);
+#endif
                 return Unsafe.Read<T>((byte*)m_Buffer + (long)index * Unsafe.SizeOf<T>());
             }
             [MethodImpl(MethodImplOptions.AggressiveInlining)]
             set
             {
+#if ENABLE_UNITY_COLLECTIONS_CHECKS
                 if ((uint)index >= (uint)m_Length || m_Lifetime.Disposed) ThrowIndex(index);
+#endif
                 Unsafe.Write((byte*)m_Buffer + (long)index * Unsafe.SizeOf<T>(), value);
             }
         }

@@ -32,12 +32,13 @@ namespace OpenPbd.Constraints
         /// xa += wa n delta-lambda,  xb -= wb n delta-lambda,  lambda += delta-lambda
         /// </code>
         /// alpha is the compliance (m/N), beta the damping (N s/m), h the substep (s), x_prev the positions at the start of
-        /// the substep (so x - x_prev is the displacement dx). The force the stick exerts is lambda / h^2.
+        /// the substep (so x - x_prev is the displacement dx); the caller passes invH = 1 / h. The force the stick exerts is
+        /// lambda / h^2.
         /// Returns delta-lambda (0 when skipped).
         /// </summary>
         [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public static float ProjectXpbd(ref float3 dxa, ref float3 dxb, float3 offset, float wa, float wb,
-            float restLength, float compliance, float damping, StickKind kind, float h, ref float lambda)
+            float restLength, float compliance, float damping, StickKind kind, float invH, ref float lambda)
         {
             float3 relative = dxa - dxb;
             float3 d = offset + relative;
@@ -45,7 +46,6 @@ namespace OpenPbd.Constraints
             if (len < MinLength) return 0f;
             float c = len - restLength;
             if (!IsActive(kind, c)) return 0f;
-            float invH = 1f / h;
             float alphaTilde = compliance * invH * invH;
             float gamma = compliance * damping * invH;
             float denominator = (1f + gamma) * (wa + wb) + alphaTilde;

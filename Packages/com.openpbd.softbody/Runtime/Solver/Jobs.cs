@@ -1,3 +1,4 @@
+using System.Runtime.CompilerServices;
 using OpenPbd.Constraints;
 using OpenPbd.Dynamics;
 using Unity.Burst;
@@ -62,6 +63,7 @@ namespace OpenPbd.Solver
         public int Start;
         public int End;
 
+        [MethodImpl(MethodImplOptions.NoInlining)] // one compiled sweep loop, whatever calls it
         public void Execute()
         {
             for (int slot = Start; slot < End; slot++)

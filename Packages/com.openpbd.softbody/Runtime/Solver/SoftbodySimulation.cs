@@ -93,6 +93,7 @@ namespace OpenPbd.Solver
             var context = new SubstepContext
             {
                 H = step.H,
+                InvH = 1f / step.H,
                 Iterations = m_Settings.Iterations,
                 Gravity = m_Settings.Gravity,
                 CorrectPbdStiffness = m_Settings.CorrectPbdStiffness,

@@ -20,7 +20,7 @@ namespace OpenPbd.Solver
             if (s.Model == StickModel.Xpbd)
             {
                 float lambda = lambdas[slot];
-                DistanceConstraint.ProjectXpbd(ref dxa, ref dxb, offset, wa, wb, s.RestLength, s.Compliance, s.Damping, s.Kind, context.H, ref lambda);
+                DistanceConstraint.ProjectXpbd(ref dxa, ref dxb, offset, wa, wb, s.RestLength, s.Compliance, s.Damping, s.Kind, context.InvH, ref lambda);
                 lambdas[slot] = lambda;
             }
             else

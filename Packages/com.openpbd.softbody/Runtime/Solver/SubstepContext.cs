@@ -8,6 +8,9 @@ namespace OpenPbd.Solver
         /// <summary>Substep length h (s).</summary>
         public float H;
 
+        /// <summary>1 / H (1/s).</summary>
+        public float InvH;
+
         /// <summary>Length of the substep before (s), for time-corrected Verlet.</summary>
         public float HPrevious;
 

@@ -14,7 +14,7 @@ namespace OpenPbd.Editor.Tests.Solver
         {
             float3 a0 = new float3(0f, 0f, 0f), b0 = new float3(2f, 0f, 0f), da = float3.zero, db = float3.zero;
             float lambda = 0f;
-            DistanceConstraint.ProjectXpbd(ref da, ref db, a0 - b0, 1f, 0.25f, 1f, 0f, 0f, StickKind.Bilateral, 1f / 60f, ref lambda);
+            DistanceConstraint.ProjectXpbd(ref da, ref db, a0 - b0, 1f, 0.25f, 1f, 0f, 0f, StickKind.Bilateral, 60f, ref lambda);
             Assert.That(math.distance(a0 + da, b0 + db), Is.EqualTo(1f).Within(1e-6f));
             Assert.That(1f * da.x + 4f * db.x, Is.EqualTo(0f).Within(1e-6f), "m_a da + m_b db = 0");
         }
@@ -24,13 +24,13 @@ namespace OpenPbd.Editor.Tests.Solver
         {
             float3 da = float3.zero, db = float3.zero, offset = new float3(-0.5f, 0f, 0f); // b 0.5 m from a, rest 1 m
             float lambda = 0f;
-            DistanceConstraint.ProjectXpbd(ref da, ref db, offset, 1f, 1f, 1f, 0f, 0f, StickKind.TensionOnly, 0.01f, ref lambda);
+            DistanceConstraint.ProjectXpbd(ref da, ref db, offset, 1f, 1f, 1f, 0f, 0f, StickKind.TensionOnly, 100f, ref lambda);
             Assert.That(db.x, Is.EqualTo(0f), "a rope does not push");
-            DistanceConstraint.ProjectXpbd(ref da, ref db, offset, 1f, 1f, 1f, 0f, 0f, StickKind.CompressionOnly, 0.01f, ref lambda);
+            DistanceConstraint.ProjectXpbd(ref da, ref db, offset, 1f, 1f, 1f, 0f, 0f, StickKind.CompressionOnly, 100f, ref lambda);
             Assert.That(math.length(offset + da - db), Is.EqualTo(1f).Within(1e-6f), "a support pushes");
             da = db = float3.zero;
             offset = new float3(-3f, 0f, 0f);
-            DistanceConstraint.ProjectXpbd(ref da, ref db, offset, 1f, 1f, 1f, 0f, 0f, StickKind.CompressionOnly, 0.01f, ref lambda);
+            DistanceConstraint.ProjectXpbd(ref da, ref db, offset, 1f, 1f, 1f, 0f, 0f, StickKind.CompressionOnly, 100f, ref lambda);
             Assert.That(db.x, Is.EqualTo(0f), "a support does not pull");
         }
 
@@ -39,9 +39,9 @@ namespace OpenPbd.Editor.Tests.Solver
         {
             float3 a = float3.zero, b = float3.zero;
             float lambda = 0f;
-            Assert.That(DistanceConstraint.ProjectXpbd(ref a, ref b, float3.zero, 1f, 1f, 1f, 0f, 0f, StickKind.Bilateral, 0.01f, ref lambda), Is.EqualTo(0f), "coincident");
+            Assert.That(DistanceConstraint.ProjectXpbd(ref a, ref b, float3.zero, 1f, 1f, 1f, 0f, 0f, StickKind.Bilateral, 100f, ref lambda), Is.EqualTo(0f), "coincident");
             var apart = new float3(-2f, 0f, 0f);
-            Assert.That(DistanceConstraint.ProjectXpbd(ref a, ref b, apart, 0f, 0f, 1f, 0f, 0f, StickKind.Bilateral, 0.01f, ref lambda), Is.EqualTo(0f), "both pinned");
+            Assert.That(DistanceConstraint.ProjectXpbd(ref a, ref b, apart, 0f, 0f, 1f, 0f, 0f, StickKind.Bilateral, 100f, ref lambda), Is.EqualTo(0f), "both pinned");
             DistanceConstraint.ProjectPbd(ref a, ref b, apart, 0f, 0f, 1f, 1f, StickKind.Bilateral);
             DistanceConstraint.ProjectPbd(ref a, ref b, float3.zero, 1f, 1f, 1f, 1f, StickKind.Bilateral);
             Assert.That(math.all(math.isfinite(a)) && math.all(math.isfinite(b)) && math.isfinite(lambda), Is.True);

@@ -1,0 +1,90 @@
+using System.Linq;
+using BenchmarkDotNet.Attributes;
+using BenchmarkDotNet.Columns;
+using BenchmarkDotNet.Jobs;
+using BenchmarkDotNet.Reports;
+using BenchmarkDotNet.Running;
+using OpenPbd.Cli;
+using OpenPbd.Dynamics;
+using OpenPbd.Solver;
+using Unity.Jobs.LowLevel.Unsafe;
+
+namespace OpenPbd.Benchmarks;
+
+/// <summary>One stick sweep of each C-reference problem: sequential (natural order), colour batches on one and on all threads.</summary>
+[Config(typeof(BenchConfig))]
+public class StickProjectionBenchmarks
+{
+    [Params("chain 1000", "cloth 64x64", "cloth 512x512")]
+    public string Problem { get; set; } = "";
+
+    VerletParticleSystem m_System = null!;
+    readonly StickSolver m_Solver = new();
+    readonly SubstepContext m_Context = new() { H = BenchProblems.H, InvH = 1f / BenchProblems.H, HPrevious = BenchProblems.H, Iterations = 1 };
+
+    public static int Sticks(string problem) => problem switch { "chain 1000" => 999, "cloth 64x64" => 8064, _ => 523264 };
+
+    [GlobalSetup(Targets = new[] { nameof(Sequential) })]
+    public void SetupSequential() => Setup(SolverMode.Sequential, JobsUtility.JobWorkerCount);
+
+    [GlobalSetup(Targets = new[] { nameof(ColoredOneThread) })]
+    public void SetupColoredOne() => Setup(SolverMode.Colored, 0);
+
+    [GlobalSetup(Targets = new[] { nameof(ColoredAllThreads) })]
+    public void SetupColoredAll() => Setup(SolverMode.Colored, JobsUtility.JobWorkerMaximumCount);
+
+    void Setup(SolverMode mode, int workers)
+    {
+        JobsUtility.JobWorkerCount = workers;
+        m_System = Problem == "chain 1000" ? BenchProblems.Chain() : BenchProblems.Cloth(Problem == "cloth 64x64" ? 64 : 512);
+        m_System.OrderSticks(mode);
+    }
+
+    [GlobalCleanup]
+    public void Cleanup() => m_System.Dispose();
+
+    [Benchmark] public void Sequential() => m_Solver.Run(m_System, m_Context);
+    [Benchmark] public void ColoredOneThread() => m_Solver.Schedule(m_System, m_Context, default).Complete();
+    [Benchmark] public void ColoredAllThreads() => m_Solver.Schedule(m_System, m_Context, default).Complete();
+}
+
+/// <summary>Mean time divided by the problem's stick count.</summary>
+public sealed class NsPerStickColumn : IColumn
+{
+    public string Id => nameof(NsPerStickColumn);
+    public string ColumnName => "ns/stick";
+    public bool AlwaysShow => true;
+    public ColumnCategory Category => ColumnCategory.Custom;
+    public int PriorityInCategory => 0;
+    public bool IsNumeric => true;
+    public UnitType UnitType => UnitType.Dimensionless;
+    public string Legend => "mean ns per stick projection";
+    public bool IsAvailable(Summary summary) => true;
+    public bool IsDefault(Summary summary, BenchmarkDotNet.Running.BenchmarkCase benchmarkCase) => false;
+    public string GetValue(Summary summary, BenchmarkDotNet.Running.BenchmarkCase benchmarkCase) => GetValue(summary, benchmarkCase, SummaryStyle.Default);
+    public string GetValue(Summary summary, BenchmarkDotNet.Running.BenchmarkCase benchmarkCase, SummaryStyle style)
+    {
+        var stats = summary[benchmarkCase]?.ResultStatistics;
+        if (stats == null) return "-";
+        var problem = (string)benchmarkCase.Parameters.Items.First(p => p.Name == nameof(StickProjectionBenchmarks.Problem)).Value;
+        return (stats.Median / StickProjectionBenchmarks.Sticks(problem)).ToString("F2");
+    }
+}
+
+public sealed class BenchConfig : BenchmarkDotNet.Configs.ManualConfig
+{
+    public BenchConfig()
+    {
+        AddJob(BenchmarkDotNet.Jobs.Job.Default
+            .WithToolchain(BenchmarkDotNet.Toolchains.InProcess.Emit.InProcessEmitToolchain.Instance)
+            .WithWarmupCount(3).WithIterationCount(10));
+        AddColumn(new NsPerStickColumn());
+        AddColumn(StatisticColumn.Median);
+        WithOptions(BenchmarkDotNet.Configs.ConfigOptions.DisableOptimizationsValidator);
+    }
+}
+
+public static class Program
+{
+    public static void Main(string[] args) => BenchmarkSwitcher.FromAssembly(typeof(Program).Assembly).Run(args);
+}
