@@ -32,30 +32,27 @@ namespace OpenPbd.Constraints
         /// xa += wa n delta-lambda,  xb -= wb n delta-lambda,  lambda += delta-lambda
         /// </code>
         /// alpha is the compliance (m/N), beta the damping (N s/m), h the substep (s), x_prev the positions at the start of
-        /// the substep (so x - x_prev is the displacement dx); the caller passes invH = 1 / h. The force the stick exerts is
-        /// lambda / h^2.
-        /// Returns delta-lambda (0 when skipped).
+        /// the substep (so x - x_prev is the displacement dx); the caller passes invH = 1 / h and applies the returned
+        /// correction (<see cref="StickCorrection.Apply"/>). The force the stick exerts is lambda / h^2.
+        /// A skipped constraint returns <see cref="StickCorrection.None"/>.
         /// </summary>
         [MethodImpl(MethodImplOptions.AggressiveInlining)]
-        public static float ProjectXpbd(ref float3 dxa, ref float3 dxb, float3 offset, float wa, float wb,
-            float restLength, float compliance, float damping, StickKind kind, float invH, ref float lambda)
+        public static StickCorrection SolveXpbd(float3 dxa, float3 dxb, float3 offset, float wa, float wb,
+            float restLength, float compliance, float damping, StickKind kind, float invH, float lambda)
         {
             float3 relative = dxa - dxb;
             float3 d = offset + relative;
             float len = math.length(d);
-            if (len < MinLength) return 0f;
+            if (len < MinLength) return StickCorrection.None;
             float c = len - restLength;
-            if (!IsActive(kind, c)) return 0f;
+            if (!IsActive(kind, c)) return StickCorrection.None;
             float alphaTilde = compliance * invH * invH;
             float gamma = compliance * damping * invH;
             float denominator = (1f + gamma) * (wa + wb) + alphaTilde;
-            if (denominator < MinDenominator) return 0f;
+            if (denominator < MinDenominator) return StickCorrection.None;
             float3 n = d * (1f / len);
             float deltaLambda = (-c - alphaTilde * lambda - gamma * math.dot(n, relative)) / denominator;
-            lambda += deltaLambda;
-            dxa += (wa * deltaLambda) * n;
-            dxb -= (wb * deltaLambda) * n;
-            return deltaLambda;
+            return new StickCorrection { DeltaLambda = deltaLambda, Direction = n };
         }
 
         /// <summary>
@@ -63,21 +60,20 @@ namespace OpenPbd.Constraints
         /// <code>
         /// xa -= k wa / (wa + wb) C n,  xb += k wb / (wa + wb) C n
         /// </code>
-        /// Its effect depends on the substep and iteration counts; see <see cref="EffectiveStiffness"/>.
+        /// returned as delta-lambda = -k C / (wa + wb) along n (no multiplier is kept). Its effect depends on the substep
+        /// and iteration counts; see <see cref="EffectiveStiffness"/>.
         /// </summary>
         [MethodImpl(MethodImplOptions.AggressiveInlining)]
-        public static void ProjectPbd(ref float3 dxa, ref float3 dxb, float3 offset, float wa, float wb, float restLength, float stiffness, StickKind kind)
+        public static StickCorrection SolvePbd(float3 dxa, float3 dxb, float3 offset, float wa, float wb, float restLength, float stiffness, StickKind kind)
         {
             float3 d = offset + (dxa - dxb);
             float len = math.length(d);
-            if (len < MinLength) return;
+            if (len < MinLength) return StickCorrection.None;
             float c = len - restLength;
-            if (!IsActive(kind, c)) return;
+            if (!IsActive(kind, c)) return StickCorrection.None;
             float w = wa + wb;
-            if (w < MinDenominator) return;
-            float3 correction = (stiffness * c / (w * len)) * d;
-            dxa -= wa * correction;
-            dxb += wb * correction;
+            if (w < MinDenominator) return StickCorrection.None;
+            return new StickCorrection { DeltaLambda = -stiffness * c / w, Direction = d * (1f / len) };
         }
 
         /// <summary>

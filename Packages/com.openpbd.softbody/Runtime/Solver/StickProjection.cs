@@ -17,19 +17,21 @@ namespace OpenPbd.Solver
             float3 dxa = displacements[s.A], dxb = displacements[s.B];
             float3 offset = positions[s.A] - positions[s.B];
             float wa = inverseMasses[s.A], wb = inverseMasses[s.B];
+            StickCorrection correction;
             if (s.Model == StickModel.Xpbd)
             {
                 float lambda = lambdas[slot];
-                DistanceConstraint.ProjectXpbd(ref dxa, ref dxb, offset, wa, wb, s.RestLength, s.Compliance, s.Damping, s.Kind, context.InvH, ref lambda);
-                lambdas[slot] = lambda;
+                correction = DistanceConstraint.SolveXpbd(dxa, dxb, offset, wa, wb, s.RestLength, s.Compliance, s.Damping, s.Kind, context.InvH, lambda);
+                lambdas[slot] = lambda + correction.DeltaLambda;
             }
             else
             {
                 float k = context.CorrectPbdStiffness ? DistanceConstraint.EffectiveStiffness(s.Stiffness, context.Iterations) : s.Stiffness;
-                DistanceConstraint.ProjectPbd(ref dxa, ref dxb, offset, wa, wb, s.RestLength, k, s.Kind);
+                correction = DistanceConstraint.SolvePbd(dxa, dxb, offset, wa, wb, s.RestLength, k, s.Kind);
             }
-            displacements[s.A] = dxa;
-            displacements[s.B] = dxb;
+            float3 step = correction.DeltaLambda * correction.Direction;
+            displacements[s.A] = dxa + wa * step;
+            displacements[s.B] = dxb - wb * step;
         }
     }
 }

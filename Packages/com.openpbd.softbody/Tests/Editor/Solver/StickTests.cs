@@ -9,14 +9,22 @@ namespace OpenPbd.Editor.Tests.Solver
     /// <summary>Stick (distance constraint) projections against XPBD and PBD closed forms.</summary>
     public class StickTests
     {
+        static void Xpbd(ref float3 da, ref float3 db, float3 offset, float wa, float wb, StickKind kind, ref float lambda)
+        {
+            var c = DistanceConstraint.SolveXpbd(da, db, offset, wa, wb, 1f, 0f, 0f, kind, 100f, lambda);
+            c.Apply(ref da, ref db, wa, wb);
+            lambda += c.DeltaLambda;
+        }
+
         [Test]
         public void RigidXpbdProjectionSatisfiesTheConstraintAndConservesMomentum()
         {
             float3 a0 = new float3(0f, 0f, 0f), b0 = new float3(2f, 0f, 0f), da = float3.zero, db = float3.zero;
             float lambda = 0f;
-            DistanceConstraint.ProjectXpbd(ref da, ref db, a0 - b0, 1f, 0.25f, 1f, 0f, 0f, StickKind.Bilateral, 60f, ref lambda);
+            Xpbd(ref da, ref db, a0 - b0, 1f, 0.25f, StickKind.Bilateral, ref lambda);
             Assert.That(math.distance(a0 + da, b0 + db), Is.EqualTo(1f).Within(1e-6f));
             Assert.That(1f * da.x + 4f * db.x, Is.EqualTo(0f).Within(1e-6f), "m_a da + m_b db = 0");
+            Assert.That(lambda, Is.EqualTo(-0.8f).Within(1e-6f), "dlambda = -C / (wa + wb)");
         }
 
         [Test]
@@ -24,28 +32,39 @@ namespace OpenPbd.Editor.Tests.Solver
         {
             float3 da = float3.zero, db = float3.zero, offset = new float3(-0.5f, 0f, 0f); // b 0.5 m from a, rest 1 m
             float lambda = 0f;
-            DistanceConstraint.ProjectXpbd(ref da, ref db, offset, 1f, 1f, 1f, 0f, 0f, StickKind.TensionOnly, 100f, ref lambda);
+            Xpbd(ref da, ref db, offset, 1f, 1f, StickKind.TensionOnly, ref lambda);
             Assert.That(db.x, Is.EqualTo(0f), "a rope does not push");
-            DistanceConstraint.ProjectXpbd(ref da, ref db, offset, 1f, 1f, 1f, 0f, 0f, StickKind.CompressionOnly, 100f, ref lambda);
+            Xpbd(ref da, ref db, offset, 1f, 1f, StickKind.CompressionOnly, ref lambda);
             Assert.That(math.length(offset + da - db), Is.EqualTo(1f).Within(1e-6f), "a support pushes");
             da = db = float3.zero;
             offset = new float3(-3f, 0f, 0f);
-            DistanceConstraint.ProjectXpbd(ref da, ref db, offset, 1f, 1f, 1f, 0f, 0f, StickKind.CompressionOnly, 100f, ref lambda);
+            Xpbd(ref da, ref db, offset, 1f, 1f, StickKind.CompressionOnly, ref lambda);
             Assert.That(db.x, Is.EqualTo(0f), "a support does not pull");
+        }
+
+        [Test]
+        public void PbdProjectionRemovesTheFractionKOfTheError()
+        {
+            float3 da = float3.zero, db = float3.zero, offset = new float3(-2f, 0f, 0f);
+            var c = DistanceConstraint.SolvePbd(da, db, offset, 1f, 1f, 1f, 0.25f, StickKind.Bilateral);
+            c.Apply(ref da, ref db, 1f, 1f);
+            Assert.That(math.length(offset + da - db), Is.EqualTo(1.75f).Within(1e-6f));
+            Assert.That(da.x + db.x, Is.EqualTo(0f).Within(1e-7f), "equal masses move equally");
         }
 
         [Test]
         public void DegenerateSticksAreSkippedWithoutNaN()
         {
-            float3 a = float3.zero, b = float3.zero;
-            float lambda = 0f;
-            Assert.That(DistanceConstraint.ProjectXpbd(ref a, ref b, float3.zero, 1f, 1f, 1f, 0f, 0f, StickKind.Bilateral, 100f, ref lambda), Is.EqualTo(0f), "coincident");
             var apart = new float3(-2f, 0f, 0f);
-            Assert.That(DistanceConstraint.ProjectXpbd(ref a, ref b, apart, 0f, 0f, 1f, 0f, 0f, StickKind.Bilateral, 100f, ref lambda), Is.EqualTo(0f), "both pinned");
-            DistanceConstraint.ProjectPbd(ref a, ref b, apart, 0f, 0f, 1f, 1f, StickKind.Bilateral);
-            DistanceConstraint.ProjectPbd(ref a, ref b, float3.zero, 1f, 1f, 1f, 1f, StickKind.Bilateral);
-            Assert.That(math.all(math.isfinite(a)) && math.all(math.isfinite(b)) && math.isfinite(lambda), Is.True);
-            Assert.That(math.all(a == float3.zero) && math.all(b == float3.zero), Is.True, "skipped, not moved");
+            var coincident = DistanceConstraint.SolveXpbd(float3.zero, float3.zero, float3.zero, 1f, 1f, 1f, 0f, 0f, StickKind.Bilateral, 100f, 0f);
+            var bothPinned = DistanceConstraint.SolveXpbd(float3.zero, float3.zero, apart, 0f, 0f, 1f, 0f, 0f, StickKind.Bilateral, 100f, 0f);
+            var pbdPinned = DistanceConstraint.SolvePbd(float3.zero, float3.zero, apart, 0f, 0f, 1f, 1f, StickKind.Bilateral);
+            var pbdCoincident = DistanceConstraint.SolvePbd(float3.zero, float3.zero, float3.zero, 1f, 1f, 1f, 1f, StickKind.Bilateral);
+            foreach (var c in new[] { coincident, bothPinned, pbdPinned, pbdCoincident })
+            {
+                Assert.That(c.DeltaLambda, Is.EqualTo(0f));
+                Assert.That(math.all(c.Direction == float3.zero), Is.True);
+            }
         }
 
         [Test]
