@@ -11,7 +11,7 @@ namespace OpenPbd.Cli
   openpbd bench [--seconds s]
 With no arguments: simulate Assets/Resources/OpenPbd/clothesline.json.";
 
-        static int Main(string[] args)
+        internal static int Main(string[] args)
         {
             try
             {

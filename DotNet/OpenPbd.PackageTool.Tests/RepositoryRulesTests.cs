@@ -26,6 +26,17 @@ public class RepositoryRulesTests
     }
 
     [Test]
+    public void PackageSamplesAreTheHostProjectsSampleConfigs()
+    {
+        var samples = Path.Combine(Root, PackageValidator.PackagePath, "Samples~", "ParticleConfigurations");
+        var host = Path.Combine(Root, "Assets", "Resources", "OpenPbd");
+        var names = Directory.GetFiles(samples, "*.json").Select(Path.GetFileName).OrderBy(n => n).ToArray();
+        Assert.That(names, Is.EqualTo(Directory.GetFiles(host, "*.json").Select(Path.GetFileName).OrderBy(n => n).ToArray()));
+        foreach (var name in names)
+            Assert.That(File.ReadAllText(Path.Combine(samples, name)), Is.EqualTo(File.ReadAllText(Path.Combine(host, name))), name);
+    }
+
+    [Test]
     public void TestCaseSourcesOfThePackageTestsAreStatic()
     {
         foreach (var name in new[] { "OpenPbd.Tests", "OpenPbd.Editor.Tests" })

@@ -1,0 +1,84 @@
+using System;
+using System.IO;
+using System.Linq;
+using System.Text.Json;
+using NUnit.Framework;
+using OpenPbd.Cli;
+
+namespace OpenPbd.Cli.Tests;
+
+[NonParallelizable]
+public class SimulateCommandTests
+{
+    static string Sample(string name)
+    {
+        for (var d = new DirectoryInfo(TestContext.CurrentContext.TestDirectory); d != null; d = d.Parent)
+        {
+            var path = Path.Combine(d.FullName, "Assets", "Resources", "OpenPbd", name);
+            if (File.Exists(path)) return path;
+        }
+        throw new FileNotFoundException(name);
+    }
+
+    static (int code, string output) Run(params string[] args)
+    {
+        var saved = Console.Out;
+        var savedError = Console.Error;
+        var writer = new StringWriter();
+        Console.SetOut(writer);
+        Console.SetError(new StringWriter());
+        try { return (Program.Main(args), writer.ToString()); }
+        finally { Console.SetOut(saved); Console.SetError(savedError); }
+    }
+
+    [Test]
+    public void ReportHoldsSettingsAndEveryKthFrame()
+    {
+        var report = Path.Combine(Path.GetTempPath(), $"openpbd-report-{Guid.NewGuid():N}.json");
+        try
+        {
+            var (code, output) = Run("simulate", Sample("chain.json"), "--frames", "20", "--every", "5", "--report", report);
+            Assert.That(code, Is.EqualTo(0), output);
+            Assert.That(output, Does.Contain("particles   20"));
+            Assert.That(output, Does.Contain("ns per constraint projection"));
+            using var doc = JsonDocument.Parse(File.ReadAllText(report));
+            var root = doc.RootElement;
+            Assert.That(root.GetProperty("settings").GetProperty("substeps").GetInt32(), Is.EqualTo(10));
+            var frames = root.GetProperty("frames").EnumerateArray().ToArray();
+            Assert.That(frames.Select(f => f.GetProperty("frame").GetInt32()), Is.EqualTo(new[] { 0, 5, 10, 15, 20 }));
+            var last = frames[^1];
+            Assert.That(last.GetProperty("time").GetDouble(), Is.EqualTo(20.0 / 60.0).Within(1e-5));
+            var particles = last.GetProperty("particles").EnumerateArray().ToArray();
+            Assert.That(particles.Length, Is.EqualTo(20));
+            Assert.That(particles[0].GetProperty("id").GetString(), Is.EqualTo("p0"));
+            Assert.That(particles[0].GetProperty("position").GetArrayLength(), Is.EqualTo(3));
+            foreach (var key in new[] { "kinetic", "gravitational", "elastic", "maxStrain" })
+                Assert.That(double.IsFinite(last.GetProperty(key).GetDouble()), Is.True, key);
+        }
+        finally { File.Delete(report); }
+    }
+
+    [Test]
+    public void BrokenFileExitsWithOneAndBadOptionsWithTwo()
+    {
+        var broken = Path.Combine(Path.GetTempPath(), $"openpbd-broken-{Guid.NewGuid():N}.json");
+        File.WriteAllText(broken, "{ \"format\": \"openpbd-softbody\", \"version\": 1, \"particles\": [ { \"id\": \"a\" } ] }");
+        try
+        {
+            Assert.That(Run("simulate", broken).code, Is.EqualTo(1));
+            Assert.That(Run("simulate", Sample("chain.json"), "--frames", "0").code, Is.EqualTo(2));
+            Assert.That(Run("simulate", Sample("chain.json"), "--dt", "-1").code, Is.EqualTo(2));
+            Assert.That(Run("simulate", Sample("chain.json"), "--bogus", "1").code, Is.EqualTo(2));
+            Assert.That(Run("frobnicate").code, Is.EqualTo(2));
+        }
+        finally { File.Delete(broken); }
+    }
+
+    [Test]
+    public void OverridesReachTheSolver()
+    {
+        var (code, output) = Run("simulate", Sample("chain.json"), "--frames", "3", "--substeps", "3", "--iterations", "2", "--mode", "colored");
+        Assert.That(code, Is.EqualTo(0));
+        Assert.That(output, Does.Contain("3 substeps x 2 iterations, Colored"));
+    }
+}
