@@ -40,18 +40,23 @@ namespace OpenPbd.Constraints
         public static StickCorrection SolveXpbd(float3 dxa, float3 dxb, float3 offset, float wa, float wb,
             float restLength, float compliance, float damping, StickKind kind, float invH, float lambda)
         {
+            // Ordered for latency: the terms that do not depend on the particles (denominator and its inverse) are computed
+            // first, off the chain sqrt -> C -> delta-lambda that links one stick to the next in Gauss-Seidel order.
+            float alphaTilde = compliance * invH * invH;
+            float gamma = compliance * damping * invH;
+            float denominator = (1f + gamma) * (wa + wb) + alphaTilde;
+            if (denominator < MinDenominator) return StickCorrection.None;
+            float inverseDenominator = 1f / denominator;
             float3 relative = dxa - dxb;
             float3 d = offset + relative;
             float len = math.length(d);
             if (len < MinLength) return StickCorrection.None;
             float c = len - restLength;
             if (!IsActive(kind, c)) return StickCorrection.None;
-            float alphaTilde = compliance * invH * invH;
-            float gamma = compliance * damping * invH;
-            float denominator = (1f + gamma) * (wa + wb) + alphaTilde;
-            if (denominator < MinDenominator) return StickCorrection.None;
             float3 n = d * (1f / len);
-            float deltaLambda = (-c - alphaTilde * lambda - gamma * math.dot(n, relative)) / denominator;
+            // Undamped sticks skip the damping term, so their multiplier does not wait for n.
+            float damped = gamma > 0f ? gamma * math.dot(n, relative) : 0f;
+            float deltaLambda = (-c - alphaTilde * lambda - damped) * inverseDenominator;
             return new StickCorrection { DeltaLambda = deltaLambda, Direction = n };
         }
 
