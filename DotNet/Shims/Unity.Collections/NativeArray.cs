@@ -62,7 +62,7 @@ namespace Unity.Collections
 #if ENABLE_UNITY_COLLECTIONS_CHECKS
                 if ((uint)index >= (uint)m_Length || m_Lifetime.Disposed) ThrowIndex(index);
 #endif
-                return Unsafe.Read<T>((byte*)m_Buffer + (long)index * Unsafe.SizeOf<T>());
+                return Unsafe.AsRef<T>((byte*)m_Buffer + (long)index * Unsafe.SizeOf<T>());
             }
             [MethodImpl(MethodImplOptions.AggressiveInlining)]
             set
@@ -70,7 +70,7 @@ namespace Unity.Collections
 #if ENABLE_UNITY_COLLECTIONS_CHECKS
                 if ((uint)index >= (uint)m_Length || m_Lifetime.Disposed) ThrowIndex(index);
 #endif
-                Unsafe.Write((byte*)m_Buffer + (long)index * Unsafe.SizeOf<T>(), value);
+                Unsafe.AsRef<T>((byte*)m_Buffer + (long)index * Unsafe.SizeOf<T>()) = value;
             }
         }
 
