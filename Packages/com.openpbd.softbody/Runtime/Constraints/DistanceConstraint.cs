@@ -21,7 +21,7 @@ namespace OpenPbd.Constraints
         /// <summary>Whether a stick of <paramref name="kind"/> acts at constraint value <paramref name="c"/> (m).</summary>
         [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public static bool IsActive(StickKind kind, float c) =>
-            kind == StickKind.Bilateral || (kind == StickKind.TensionOnly ? c > 0f : c < 0f);
+            kind == StickKind.Bilateral || (kind == StickKind.TensionOnly && c > 0f) || (kind == StickKind.CompressionOnly && c < 0f);
 
         /// <summary>
         /// One XPBD projection (Macklin, Müller, Chentanez 2016, "XPBD: Position-Based Simulation of Compliant Constrained
@@ -57,6 +57,30 @@ namespace OpenPbd.Constraints
             // Undamped sticks skip the damping term, so their multiplier does not wait for n.
             float damped = gamma > 0f ? gamma * math.dot(n, relative) : 0f;
             float deltaLambda = (-c - alphaTilde * lambda - damped) * inverseDenominator;
+            return new StickCorrection { DeltaLambda = deltaLambda, Direction = n };
+        }
+
+        /// <summary>
+        /// A pure damper, the limit of <see cref="SolveXpbd"/> for compliance alpha to infinity (numerator and denominator
+        /// multiplied by h^2 / alpha):
+        /// <code>
+        /// delta-lambda = (-lambda - beta h n . (dxa - dxb)) / (beta h (wa + wb) + 1)
+        /// </code>
+        /// so one free particle's relative velocity becomes v / (1 + beta h w): implicit linear damping with coefficient beta
+        /// (N s/m). Its force is lambda / h^2. Returns <see cref="StickCorrection.None"/> when degenerate or inactive.
+        /// </summary>
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
+        public static StickCorrection SolveDamper(float3 dxa, float3 dxb, float3 offset, float wa, float wb,
+            float damping, StickKind kind, float h, float lambda)
+        {
+            float3 relative = dxa - dxb;
+            float3 d = offset + relative;
+            float len = math.length(d);
+            if (len < MinLength || kind == StickKind.Broken) return StickCorrection.None;
+            float betaH = damping * h;
+            float denominator = betaH * (wa + wb) + 1f;
+            float3 n = d * (1f / len);
+            float deltaLambda = (-lambda - betaH * math.dot(n, relative)) / denominator;
             return new StickCorrection { DeltaLambda = deltaLambda, Direction = n };
         }
 

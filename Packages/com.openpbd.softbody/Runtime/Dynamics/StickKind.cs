@@ -11,5 +11,8 @@ namespace OpenPbd.Dynamics
 
         /// <summary>Resists stretching only: acts when longer than its rest length (a rope).</summary>
         TensionOnly = 2,
+
+        /// <summary>Broken past its strength (see <see cref="StickLimit"/>): never acts again.</summary>
+        Broken = 3,
     }
 }

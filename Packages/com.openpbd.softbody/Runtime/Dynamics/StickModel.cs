@@ -8,5 +8,8 @@ namespace OpenPbd.Dynamics
 
         /// <summary>PBD (Müller et al. 2007), the thesis' form: stiffness k in [0, 1] applied per projection.</summary>
         Pbd = 1,
+
+        /// <summary>A damper without a spring (a JBeam beam with beamSpring 0): XPBD in the limit of infinite compliance.</summary>
+        Damper = 2,
     }
 }

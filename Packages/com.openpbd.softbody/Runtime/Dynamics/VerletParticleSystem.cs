@@ -25,6 +25,8 @@ namespace OpenPbd.Dynamics
         /// <summary>Each stick's XPBD multiplier accumulated over the last substep; its force is lambda / h^2 (N).</summary>
         public NativeArray<float> Lambdas;
         public NativeArray<Pin> Pins;
+        /// <summary>Each stick's plastic and breaking limits, indexed by <see cref="Stick.Id"/> (empty when none were given).</summary>
+        public NativeArray<StickLimit> StickLimits;
 
         int[] m_BatchStarts = { 0, 0 };
         int[] m_StickSlotOfId;
@@ -35,6 +37,13 @@ namespace OpenPbd.Dynamics
         /// rest length, compliance and damping &gt;= 0 and a PBD stiffness in [0, 1]. Throws ArgumentException otherwise.
         /// </summary>
         public VerletParticleSystem(IReadOnlyList<Particle> particles, IReadOnlyList<Stick> sticks, IReadOnlyList<Pin> pins)
+            : this(particles, sticks, pins, null) { }
+
+        /// <summary>
+        /// As above, with each stick's <see cref="StickLimit"/> (same order as <paramref name="sticks"/>; forces must be
+        /// positive, infinity allowed).
+        /// </summary>
+        public VerletParticleSystem(IReadOnlyList<Particle> particles, IReadOnlyList<Stick> sticks, IReadOnlyList<Pin> pins, IReadOnlyList<StickLimit> limits)
         {
             if (particles == null) throw new ArgumentNullException(nameof(particles));
             sticks = sticks ?? Array.Empty<Stick>();
@@ -55,6 +64,15 @@ namespace OpenPbd.Dynamics
                 Check.Finite(particles[i].Force, $"particles[{i}].Force");
             }
             for (int i = 0; i < sticks.Count; i++) ValidateStick(sticks[i], n, $"sticks[{i}]");
+            if (limits != null)
+            {
+                if (limits.Count != sticks.Count) throw new ArgumentException($"limits has {limits.Count} entries for {sticks.Count} sticks", nameof(limits));
+                for (int i = 0; i < limits.Count; i++)
+                {
+                    if (!(limits[i].DeformForce > 0f)) throw new ArgumentException($"limits[{i}].DeformForce must be positive, got {limits[i].DeformForce}", $"limits[{i}].DeformForce");
+                    if (!(limits[i].BreakForce > 0f)) throw new ArgumentException($"limits[{i}].BreakForce must be positive, got {limits[i].BreakForce}", $"limits[{i}].BreakForce");
+                }
+            }
 
             Positions = new NativeArray<float3>(n, Allocator.Persistent);
             Velocities = new NativeArray<float3>(n, Allocator.Persistent);
@@ -78,6 +96,8 @@ namespace OpenPbd.Dynamics
                 Sticks[i] = s;
             }
             Lambdas = new NativeArray<float>(sticks.Count, Allocator.Persistent);
+            StickLimits = new NativeArray<StickLimit>(limits?.Count ?? 0, Allocator.Persistent);
+            for (int i = 0; i < StickLimits.Length; i++) StickLimits[i] = limits[i];
             Pins = new NativeArray<Pin>(pins.Count, Allocator.Persistent);
             for (int i = 0; i < pins.Count; i++) Pins[i] = pins[i];
             OrderSticks(SolverMode.Sequential);
@@ -85,6 +105,9 @@ namespace OpenPbd.Dynamics
 
         public int ParticleCount => Positions.Length;
         public int StickCount => Sticks.Length;
+
+        /// <summary>Whether sticks can yield or break (limits were given).</summary>
+        public bool HasStickLimits => StickLimits.Length > 0;
 
         /// <summary>Colour batches: batch b holds the sticks in slots [BatchStart(b), BatchStart(b + 1)).</summary>
         public int BatchCount => m_BatchStarts.Length - 1;
@@ -181,6 +204,7 @@ namespace OpenPbd.Dynamics
             if (Sticks.IsCreated) Sticks.Dispose();
             if (Lambdas.IsCreated) Lambdas.Dispose();
             if (Pins.IsCreated) Pins.Dispose();
+            if (StickLimits.IsCreated) StickLimits.Dispose();
         }
     }
 }

@@ -94,6 +94,25 @@ namespace OpenPbd.Solver
         }
     }
 
+    /// <summary>After a substep's iterations, yields or breaks each stick past its limits (forwards to <see cref="StickPlasticity.Apply"/>).</summary>
+    [BurstCompile(FloatMode = FloatMode.Deterministic)]
+    public struct PlasticityJob : IJobParallelFor
+    {
+        [ReadOnly] public NativeArray<float3> Positions;
+        [ReadOnly] public NativeArray<float3> Displacements;
+        [ReadOnly] public NativeArray<float> Lambdas;
+        [ReadOnly] public NativeArray<StickLimit> Limits;
+        public NativeArray<Stick> Sticks;
+        public float InvH;
+
+        public void Execute(int slot)
+        {
+            Stick s = Sticks[slot];
+            float length = math.length(Positions[s.A] + Displacements[s.A] - Positions[s.B] - Displacements[s.B]);
+            Sticks[slot] = StickPlasticity.Apply(s, Limits[s.Id], Lambdas[slot], length, InvH);
+        }
+    }
+
     /// <summary>Clears the XPBD multipliers at the start of a substep.</summary>
     [BurstCompile]
     public struct ClearLambdasJob : IJob

@@ -9,8 +9,8 @@ namespace OpenPbd.Solver
     /// <summary>
     /// The plain C# core a Softbody drives: each frame splits dt into substeps; each substep predicts displacements with
     /// time-corrected Verlet, clears the XPBD multipliers, runs the Gauss-Seidel iterations, each projecting the sticks,
-    /// then every added <see cref="IConstraintSolver"/>, then the pins, and commits the displacements to positions and
-    /// velocities. External forces are cleared after the frame.
+    /// then every added <see cref="IConstraintSolver"/>, then the pins, lets sticks past their limits yield or break
+    /// (<see cref="StickLimit"/>), and commits the displacements to positions and velocities. External forces are cleared after the frame.
     /// </summary>
     public sealed class SoftbodySimulation : IDisposable
     {
@@ -114,6 +114,16 @@ namespace OpenPbd.Solver
                     MaxSpeed = m_Settings.MaxSpeed,
                 };
                 var clear = new ClearLambdasJob { Lambdas = System.Lambdas };
+                var plasticity = new PlasticityJob
+                {
+                    Positions = System.Positions,
+                    Displacements = System.Displacements,
+                    Lambdas = System.Lambdas,
+                    Limits = System.StickLimits,
+                    Sticks = System.Sticks,
+                    InvH = context.InvH,
+                };
+                bool plastic = System.HasStickLimits;
                 var commit = new CommitJob { Positions = System.Positions, Velocities = System.Velocities, Displacements = System.Displacements, H = step.H };
                 if (parallel)
                 {
@@ -121,6 +131,7 @@ namespace OpenPbd.Solver
                     handle = clear.Schedule(handle);
                     for (int it = 0; it < m_Settings.Iterations; it++)
                         foreach (var solver in m_Solvers) handle = solver.Schedule(System, context, handle);
+                    if (plastic) handle = plasticity.Schedule(System.StickCount, 1024, handle);
                     handle = commit.Schedule(System.ParticleCount, 1024, handle);
                 }
                 else
@@ -129,6 +140,7 @@ namespace OpenPbd.Solver
                     clear.Run();
                     for (int it = 0; it < m_Settings.Iterations; it++)
                         foreach (var solver in m_Solvers) solver.Run(System, context);
+                    if (plastic) plasticity.Run(System.StickCount);
                     commit.Run(System.ParticleCount);
                 }
                 PreviousSubstep = step.H;

@@ -24,6 +24,12 @@ namespace OpenPbd.Solver
                 correction = DistanceConstraint.SolveXpbd(dxa, dxb, offset, wa, wb, s.RestLength, s.Compliance, s.Damping, s.Kind, context.InvH, lambda);
                 lambdas[slot] = lambda + correction.DeltaLambda;
             }
+            else if (s.Model == StickModel.Damper)
+            {
+                float lambda = lambdas[slot];
+                correction = DistanceConstraint.SolveDamper(dxa, dxb, offset, wa, wb, s.Damping, s.Kind, context.H, lambda);
+                lambdas[slot] = lambda + correction.DeltaLambda;
+            }
             else
             {
                 float k = context.CorrectPbdStiffness ? DistanceConstraint.EffectiveStiffness(s.Stiffness, context.Iterations) : s.Stiffness;

@@ -1,0 +1,78 @@
+using NUnit.Framework;
+using OpenPbd.Dynamics;
+using OpenPbd.Solver;
+using Unity.Mathematics;
+
+namespace OpenPbd.Editor.Tests.Solver
+{
+    /// <summary>Plastic deformation, breaking and pure dampers.</summary>
+    public class PlasticityTests
+    {
+        const float Alpha = 1e-4f, DeformForce = 100f, BreakForce = 1000f;
+
+        static SoftbodySimulation PulledSpring(float breakForce)
+        {
+            // Both ends pinned: the stick moves nothing, and its force is exactly (L - L_rest) / alpha.
+            var particles = new[] { Bodies.At(float3.zero), Bodies.At(new float3(1f, 0f, 0f)) };
+            var pins = new[] { new Pin { Particle = 0 }, new Pin { Particle = 1, Anchor = new float3(1f, 0f, 0f) } };
+            var limits = new[] { new StickLimit { DeformForce = DeformForce, BreakForce = breakForce } };
+            var system = new VerletParticleSystem(particles, new[] { Bodies.Xpbd(0, 1, 1f, Alpha) }, pins, limits);
+            return new SoftbodySimulation(system, Bodies.Settings(1f / 60f, 4, 1, float3.zero));
+        }
+
+        static void MoveEndTo(SoftbodySimulation sim, float x, int frames)
+        {
+            float start = sim.System.Pins[1].Anchor.x;
+            for (int f = 1; f <= frames; f++)
+            {
+                sim.System.SetAnchor(1, new float3(start + (x - start) * f / frames, 0f, 0f));
+                sim.Step();
+            }
+        }
+
+        [Test]
+        public void PullPastDeformForceLeavesTheSetTheForceHistoryImplies()
+        {
+            using var sim = PulledSpring(float.PositiveInfinity);
+            MoveEndTo(sim, 1.05f, 30); // elastic force would reach 0.05 / 1e-4 = 500 N > 100 N
+            float rest = sim.System.Sticks[0].RestLength;
+            Assert.That(rest, Is.EqualTo(1.05f - Alpha * DeformForce).Within(1e-5f), "stretched to 1.05 m, yielded at 100 N");
+            MoveEndTo(sim, 1.0f, 30); // back: compression force (1 - 1.04) / alpha = -400 N yields too
+            Assert.That(sim.System.Sticks[0].RestLength, Is.EqualTo(1.0f + Alpha * DeformForce).Within(1e-5f));
+        }
+
+        [Test]
+        public void ForceBelowDeformForceLeavesNoSet()
+        {
+            using var sim = PulledSpring(float.PositiveInfinity);
+            MoveEndTo(sim, 1.005f, 30); // 50 N
+            Assert.That(sim.System.Sticks[0].RestLength, Is.EqualTo(1f));
+        }
+
+        [Test]
+        public void PullPastStrengthBreaksTheStickAndTheHalvesSeparate()
+        {
+            var particles = new[] { Bodies.At(float3.zero), Bodies.At(new float3(0f, -1f, 0f), 20f) };
+            var limits = new[] { new StickLimit { DeformForce = float.PositiveInfinity, BreakForce = 150f } };
+            var system = new VerletParticleSystem(particles, new[] { Bodies.Xpbd(0, 1, 1f, 1e-6f) }, new[] { new Pin { Particle = 0 } }, limits);
+            using var sim = new SoftbodySimulation(system, Bodies.Settings(1f / 60f, 4, 1, new float3(0f, -10f, 0f)));
+            for (int f = 0; f < 60; f++) sim.Step(); // 20 kg weighs 200 N > 150 N
+            Assert.That(system.Sticks[0].Kind, Is.EqualTo(StickKind.Broken));
+            Assert.That(-system.Positions[1].y, Is.GreaterThan(1f + 0.5f * 10f * 0.9f * 0.9f), "the weight falls freely once the stick broke");
+        }
+
+        [Test]
+        public void DamperAloneDecaysRelativeVelocityImplicitly()
+        {
+            const float beta = 30f, m = 2f, h = 1f / 240f;
+            var particles = new[] { Bodies.At(float3.zero), Bodies.At(new float3(1f, 0f, 0f), m) };
+            var damper = new Stick { A = 0, B = 1, RestLength = 1f, Damping = beta, Model = StickModel.Damper, Stiffness = 1f };
+            var system = new VerletParticleSystem(particles, new[] { damper }, new[] { new Pin { Particle = 0 } });
+            using var sim = new SoftbodySimulation(system, Bodies.Settings(1f / 60f, 4, 1, float3.zero));
+            sim.SetVelocity(1, new float3(3f, 0f, 0f));
+            for (int f = 0; f < 30; f++) sim.Step();
+            double expected = 3.0 / System.Math.Pow(1.0 + beta * h / m, 120);
+            Assert.That(sim.Velocity(1).x, Is.EqualTo(expected).Within(1e-3 * expected));
+        }
+    }
+}
