@@ -15,11 +15,14 @@ namespace OpenPbd.IO
         public readonly List<Particle> Particles = new List<Particle>();
         public readonly List<Stick> Sticks = new List<Stick>();
         public readonly List<Pin> Pins = new List<Pin>();
+        /// <summary>Plastic and breaking limits, one per stick, or empty when no stick yields or breaks.</summary>
+        public readonly List<StickLimit> Limits = new List<StickLimit>();
 
         /// <summary>A new simulation of this graph; each particle starts with its velocity, consistently for Verlet.</summary>
         public SoftbodySimulation CreateSimulation()
         {
-            var simulation = new SoftbodySimulation(new VerletParticleSystem(Particles, Sticks, Pins), Solver);
+            var system = new VerletParticleSystem(Particles, Sticks, Pins, Limits.Count > 0 ? Limits : null);
+            var simulation = new SoftbodySimulation(system, Solver);
             for (int i = 0; i < Particles.Count; i++) simulation.SetVelocity(i, Particles[i].Velocity);
             return simulation;
         }

@@ -1,0 +1,140 @@
+using System.Collections.Generic;
+using OpenPbd.Dynamics;
+using OpenPbd.IO;
+using OpenPbd.Solver;
+using Unity.Mathematics;
+
+namespace OpenPbd.JBeam
+{
+    /// <summary>
+    /// Turns a loaded JBeam body into the solver's particles and sticks (Documentation~/jbeam.md states the mapping):
+    /// <list type="bullet">
+    /// <item>axes: BeamNG is right-handed, +X left, +Y back, +Z up; Unity is left-handed, y up: position = (-x, z, -y),
+    /// after adding the node's nodeOffset and nodeMove;</item>
+    /// <item>node -> particle of mass nodeWeight (25 kg when unset); "fixed" -> pinned;</item>
+    /// <item>beam -> XPBD stick of compliance 1 / beamSpring (4 300 000 N/m when unset) and damping beamDamp (580 N s/m),
+    /// XPBD's damping coefficient being a linear damper in N s/m (Macklin et al. 2016, eq. 26); beamSpring 0 -> a pure
+    /// damper; beamDeform (220 000 N) and beamStrength (infinite) -> the stick's <see cref="StickLimit"/>;</item>
+    /// <item>beamType NORMAL bilateral, SUPPORT compression-only, BOUNDED the spring plus rigid limits at
+    /// (1 - beamShortBound) and (1 + beamLongBound) times the rest length, ANISOTROPIC a compression-only beamSpring/beamDamp
+    /// stick plus a tension-only springExpansion/dampExpansion stick; HYDRO and PRESSURED load as NORMAL with a warning.</item>
+    /// </list>
+    /// </summary>
+    public static class JBeamMapping
+    {
+        public const double DefaultNodeWeight = 25, DefaultBeamSpring = 4300000, DefaultBeamDamp = 580, DefaultBeamDeform = 220000;
+
+        public static ParticleConfig ToParticleConfig(JBeamLoadResult loaded)
+        {
+            var model = loaded.Model;
+            var warnings = loaded.Warnings;
+            var values = new JBeamValues(model.Variables, warnings);
+            var config = new ParticleConfig { Solver = SolverSettings.Default };
+            var index = new Dictionary<string, int>();
+            foreach (var node in model.Nodes)
+            {
+                string src = node.Location.Source;
+                var offset = Offset(values, node, "nodeOffset");
+                var move = Offset(values, node, "nodeMove");
+                double x = node.X + offset.x + move.x, y = node.Y + offset.y + move.y, z = node.Z + offset.z + move.z;
+                var position = new float3((float)-x, (float)z, (float)-y);
+                double mass = values.Number(node.Options, "nodeWeight", DefaultNodeWeight, src);
+                if (!(mass > 0) || double.IsInfinity(mass))
+                {
+                    warnings.Add(new JBeamMessage(src, node.Location.Line, node.Location.Column, $"node \"{node.Id}\": nodeWeight {mass} is not a positive finite mass; {DefaultNodeWeight} kg is used"));
+                    mass = DefaultNodeWeight;
+                }
+                index[node.Id] = config.Particles.Count;
+                if (values.Bool(node.Options, "fixed", false, src)) config.Pins.Add(new Pin { Particle = config.Particles.Count, Anchor = position });
+                config.ParticleIds.Add(node.Id);
+                config.Particles.Add(new Particle { Position = position, Mass = (float)mass });
+            }
+            foreach (var beam in model.Beams)
+            {
+                int a = index[beam.Id1], b = index[beam.Id2];
+                if (a == b)
+                {
+                    warnings.Add(new JBeamMessage(beam.Location.Source, beam.Location.Line, beam.Location.Column, $"beam {beam.Id1}-{beam.Id2} joins a node to itself; dropped"));
+                    continue;
+                }
+                AddBeam(config, values, beam, a, b, warnings);
+            }
+            return config;
+        }
+
+        static (double x, double y, double z) Offset(JBeamValues values, JBeamNode node, string key)
+        {
+            if (!node.Options.TryGetValue(key, out var v) || v.Kind != JBeamValueKind.Object) return (0, 0, 0);
+            var cells = new Dictionary<string, JBeamValue>();
+            foreach (var m in v.Members) cells[m.Key] = m.Value;
+            string src = node.Location.Source;
+            return (values.Number(cells, "x", 0, src), values.Number(cells, "y", 0, src), values.Number(cells, "z", 0, src));
+        }
+
+        static void AddBeam(ParticleConfig config, JBeamValues values, JBeamBeam beam, int a, int b, List<JBeamMessage> warnings)
+        {
+            var o = beam.Options;
+            string src = beam.Location.Source;
+            double spring = values.Number(o, "beamSpring", DefaultBeamSpring, src);
+            double damp = values.Number(o, "beamDamp", DefaultBeamDamp, src);
+            double deform = values.Number(o, "beamDeform", DefaultBeamDeform, src);
+            double strength = values.Number(o, "beamStrength", double.PositiveInfinity, src);
+            string type = values.Flag(o, "beamType", "|NORMAL", src);
+            float rest = math.distance(config.Particles[a].Position, config.Particles[b].Position);
+            var limit = new StickLimit { DeformForce = Positive(deform), BreakForce = Positive(strength) };
+            void Warn(string message) => warnings.Add(new JBeamMessage(src, beam.Location.Line, beam.Location.Column, $"beam {beam.Id1}-{beam.Id2}: {message}"));
+            if (spring < 0 || double.IsInfinity(spring)) { Warn($"beamSpring {spring} is not a stiffness; {DefaultBeamSpring} is used"); spring = DefaultBeamSpring; }
+            if (damp < 0 || double.IsInfinity(damp)) { Warn($"beamDamp {damp} is not a damping; {DefaultBeamDamp} is used"); damp = DefaultBeamDamp; }
+            switch (type)
+            {
+                case "|NORMAL":
+                    Add(config, a, b, rest, spring, damp, StickKind.Bilateral, limit);
+                    break;
+                case "|SUPPORT":
+                    Add(config, a, b, rest, spring, damp, StickKind.CompressionOnly, limit);
+                    break;
+                case "|BOUNDED":
+                {
+                    Add(config, a, b, rest, spring, damp, StickKind.Bilateral, limit);
+                    double shortBound = values.Number(o, "beamShortBound", 1, src), longBound = values.Number(o, "beamLongBound", 1, src);
+                    if (shortBound >= 0 && shortBound < 1) Add(config, a, b, (float)(rest * (1 - shortBound)), double.PositiveInfinity, 0, StickKind.CompressionOnly, StickLimit.None);
+                    if (longBound >= 0 && !double.IsInfinity(longBound)) Add(config, a, b, (float)(rest * (1 + longBound)), double.PositiveInfinity, 0, StickKind.TensionOnly, StickLimit.None);
+                    break;
+                }
+                case "|ANISOTROPIC":
+                {
+                    double expansion = values.Number(o, "springExpansion", spring, src), dampExpansion = values.Number(o, "dampExpansion", damp, src);
+                    Add(config, a, b, rest, spring, damp, StickKind.CompressionOnly, limit);
+                    Add(config, a, b, rest, expansion, dampExpansion, StickKind.TensionOnly, limit);
+                    break;
+                }
+                case "|HYDRO":
+                case "|PRESSURED":
+                    Warn($"beamType {type} is not simulated yet; loaded as |NORMAL");
+                    Add(config, a, b, rest, spring, damp, StickKind.Bilateral, limit);
+                    break;
+                default:
+                    Warn($"unknown beamType \"{type}\"; loaded as |NORMAL");
+                    Add(config, a, b, rest, spring, damp, StickKind.Bilateral, limit);
+                    break;
+            }
+        }
+
+        static float Positive(double force) => force > 0 ? (float)force : float.PositiveInfinity;
+
+        /// <summary>A stick of stiffness <paramref name="spring"/> N/m (infinite: rigid, 0: damper only).</summary>
+        static void Add(ParticleConfig config, int a, int b, float rest, double spring, double damp, StickKind kind, StickLimit limit)
+        {
+            var stick = new Stick { A = a, B = b, RestLength = rest, Damping = (float)damp, Kind = kind, Stiffness = 1f };
+            if (spring == 0) stick.Model = StickModel.Damper;
+            else
+            {
+                stick.Model = StickModel.Xpbd;
+                stick.Compliance = double.IsInfinity(spring) ? 0f : (float)(1.0 / spring);
+                if (stick.Compliance == 0f) stick.Damping = 0f;
+            }
+            config.Sticks.Add(stick);
+            config.Limits.Add(limit);
+        }
+    }
+}
