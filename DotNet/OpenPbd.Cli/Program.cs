@@ -8,7 +8,10 @@ namespace OpenPbd.Cli
         const string Usage = @"usage:
   openpbd simulate [file.json] [--frames N] [--dt s] [--substeps n] [--iterations i] [--mode sequential|colored]
                    [--report out.json] [--every k]
+  openpbd inspect <file.jbeam|folder|file.json> [--json]
+  openpbd parse-bench <file.jbeam|folder> [--seconds s]
   openpbd bench [--seconds s]
+simulate also takes .jbeam files and folders of them.
 With no arguments: simulate Assets/Resources/OpenPbd/clothesline.json.";
 
         internal static int Main(string[] args)
@@ -21,6 +24,8 @@ With no arguments: simulate Assets/Resources/OpenPbd/clothesline.json.";
                 {
                     case "simulate": return SimulateCommand.Run(rest);
                     case "bench": return BenchCommand.Run(rest);
+                    case "inspect": return InspectCommand.Run(rest);
+                    case "parse-bench": return ParseBenchCommand.Run(rest);
                     case "help": case "--help": case "-h": Console.WriteLine(Usage); return 0;
                     default: throw new UsageException($"unknown command '{command}'");
                 }

@@ -22,11 +22,11 @@ namespace OpenPbd.Cli
             int frames = o.Int("frames", 1) ?? 600;
             int every = o.Int("every", 1) ?? 10;
 
-            var read = ParticleConfigReader.ReadFile(file);
-            foreach (var w in read.Warnings) Console.Error.WriteLine("warning: " + w);
-            foreach (var e in read.Errors) Console.Error.WriteLine("error: " + e);
-            if (!read.Succeeded) return 1;
-            var config = read.Config;
+            var body = BodyReader.ReadPath(file);
+            foreach (var w in body.Warnings) Console.Error.WriteLine("warning: " + w);
+            foreach (var e in body.Errors) Console.Error.WriteLine("error: " + e);
+            if (!body.Succeeded) return 1;
+            var config = body.Config;
             var settings = config.Solver;
             settings.Dt = o.PositiveFloat("dt") ?? settings.Dt;
             settings.Substeps = o.Int("substeps", 1) ?? settings.Substeps;

@@ -1,0 +1,74 @@
+using System;
+using System.Collections.Generic;
+using System.IO;
+using OpenPbd.JBeam;
+
+namespace OpenPbd.IO
+{
+    /// <summary>
+    /// What reading a body produced: the configuration, the warnings and the errors. Use it only when
+    /// <see cref="Succeeded"/>; after errors a JSON read has no configuration and a JBeam read keeps what could be read
+    /// (BeamNG's loader is just as forgiving), for inspection.
+    /// </summary>
+    public sealed class BodyReadResult
+    {
+        public ParticleConfig Config;
+        /// <summary>The JBeam model behind <see cref="Config"/> (triangles, parts, raw sections), when read from JBeam.</summary>
+        public JBeamModel JBeamModel;
+        public readonly List<BodyMessage> Warnings = new List<BodyMessage>();
+        public readonly List<BodyMessage> Errors = new List<BodyMessage>();
+        public bool Succeeded => Errors.Count == 0 && Config != null && Config.Particles.Count > 0;
+    }
+
+    /// <summary>Reads a body from either format, from text or from a path (a .jbeam file, a folder of them, or a .json file).</summary>
+    public static class BodyReader
+    {
+        public static BodyFormat FormatOf(string path) =>
+            Directory.Exists(path) || path.EndsWith(".jbeam", StringComparison.OrdinalIgnoreCase) ? BodyFormat.JBeam : BodyFormat.Json;
+
+        public static BodyReadResult ReadPath(string path)
+        {
+            if (FormatOf(path) == BodyFormat.Json) return FromJson(ParticleConfigReader.ReadFile(path));
+            if (!Directory.Exists(path) && !File.Exists(path))
+            {
+                var missing = new BodyReadResult();
+                missing.Errors.Add(new BodyMessage { Source = path, Message = "no such file or folder" });
+                return missing;
+            }
+            return FromJBeam(JBeamLoader.LoadPath(path), path);
+        }
+
+        public static BodyReadResult ReadText(string text, string source, BodyFormat format) =>
+            format == BodyFormat.Json
+                ? FromJson(ParticleConfigReader.Read(text, source))
+                : FromJBeam(JBeamLoader.Load(new[] { new KeyValuePair<string, string>(source, text) }), source);
+
+        static BodyReadResult FromJson(ConfigReadResult read)
+        {
+            var result = new BodyReadResult { Config = read.Config };
+            foreach (var e in read.Errors) result.Errors.Add(Of(e));
+            foreach (var w in read.Warnings) result.Warnings.Add(Of(w));
+            return result;
+        }
+
+        static BodyMessage Of(ConfigMessage m) => new BodyMessage
+        {
+            Source = m.Source, Line = m.Line, Column = m.Column,
+            Message = (string.IsNullOrEmpty(m.Path) ? "" : m.Path + ": ") + m.Message,
+        };
+
+        static BodyReadResult FromJBeam(JBeamLoadResult loaded, string source)
+        {
+            var config = JBeamMapping.ToParticleConfig(loaded);
+            var result = new BodyReadResult { JBeamModel = loaded.Model };
+            foreach (var e in loaded.Errors) result.Errors.Add(Of(e));
+            foreach (var w in loaded.Warnings) result.Warnings.Add(Of(w));
+            if (config.Particles.Count == 0 && result.Errors.Count == 0)
+                result.Errors.Add(new BodyMessage { Source = source, Message = "no nodes were loaded" });
+            result.Config = config;
+            return result;
+        }
+
+        static BodyMessage Of(JBeamMessage m) => new BodyMessage { Source = m.Source, Line = m.Line, Column = m.Column, Message = m.Message };
+    }
+}
