@@ -8,8 +8,15 @@ nunit="${2:?the nunit.framework.dll of com.unity.ext.nunit (net40/unity-custom)}
 profile="${3:-}"
 props=(-c Release -p:UnityManagedDir="$managed" -p:UnityNUnitDll="$nunit")
 [ -n "$profile" ] && props+=(-p:UnityNetStandardDir="$profile")
-for project in OpenPbd/OpenPbd.csproj OpenPbd.Editor/OpenPbd.Editor.csproj OpenPbd.Tests/OpenPbd.Tests.csproj OpenPbd.Editor.Tests/OpenPbd.Editor.Tests.csproj; do
+projects=(OpenPbd/OpenPbd.csproj OpenPbd.Tests/OpenPbd.Tests.csproj)
+# The Editor assemblies need UnityEditor's DLLs (a Unity install's Editor/Data/Managed); stripped player DLLs lack them.
+if find ${managed//;/ } -iname 'UnityEditor*.dll' 2>/dev/null | grep -q .; then
+  projects+=(OpenPbd.Editor/OpenPbd.Editor.csproj OpenPbd.Editor.Tests/OpenPbd.Editor.Tests.csproj)
+else
+  echo "== no UnityEditor*.dll under $managed: the Editor assembly and the EditMode tests are not checked"
+fi
+for project in "${projects[@]}"; do
   echo "== $project against real Unity DLLs"
   dotnet build "$project" "${props[@]}" -nologo -clp:ErrorsOnly
 done
-echo "real-Unity check: all package assemblies compiled"
+echo "real-Unity check: ${#projects[@]} assemblies compiled: ${projects[*]}"

@@ -24,22 +24,31 @@ public static class Importers
         [".fbx"] = "ModelImporter", [".obj"] = "ModelImporter",
     };
 
+    /// <summary>Extensions the package imports with its own ScriptedImporter, and that importer's script (from the project root).</summary>
+    public static readonly Dictionary<string, string> ScriptedImporterScripts = new(StringComparer.OrdinalIgnoreCase)
+    {
+        [".jbeam"] = "Packages/com.openpbd.softbody/Editor/JBeam/JBeamImporter.cs",
+    };
+
     /// <summary>The importer block a fresh meta of <paramref name="path"/> carries.</summary>
     public static string For(string path, bool isFolder)
     {
         if (isFolder) return "DefaultImporter";
+        if (ScriptedImporterScripts.ContainsKey(Path.GetExtension(path))) return "ScriptedImporter";
         if (Path.GetFileName(path) == "package.json") return "PackageManifestImporter";
         return ByExtension.TryGetValue(Path.GetExtension(path), out var importer) ? importer : "DefaultImporter";
     }
 
     /// <summary>Canonical meta text for the importers this tool writes (those of text, code, folders and unknown files).</summary>
-    public static string CanonicalMeta(string guid, string importer, bool isFolder)
+    public static string CanonicalMeta(string guid, string importer, bool isFolder, string scriptGuid = null)
     {
         var head = $"fileFormatVersion: 2\nguid: {guid}\n" + (isFolder ? "folderAsset: yes\n" : "");
         const string tail = "  userData: \n  assetBundleName: \n  assetBundleVariant: \n";
         return importer switch
         {
             "MonoImporter" => head + "MonoImporter:\n  externalObjects: {}\n  serializedVersion: 2\n  defaultReferences: []\n  executionOrder: 0\n  icon: {instanceID: 0}\n" + tail,
+            "ScriptedImporter" when scriptGuid != null => head + "ScriptedImporter:\n  internalIDToNameTable: []\n  externalObjects: {}\n  serializedVersion: 2\n"
+                + tail + $"  script: {{fileID: 11500000, guid: {scriptGuid}, type: 3}}\n",
             "DefaultImporter" or "TextScriptImporter" or "AssemblyDefinitionImporter" or "AssemblyDefinitionReferenceImporter" or "PackageManifestImporter"
                 => head + importer + ":\n  externalObjects: {}\n" + tail,
             _ => throw new NotSupportedException($"no canonical template for {importer}: let Unity write this meta"),

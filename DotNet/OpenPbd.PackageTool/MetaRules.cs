@@ -32,6 +32,13 @@ public static class MetaRules
                 if (!isFolder && meta.FolderAsset) problems.Add(new Problem("meta", where, "file meta says 'folderAsset: yes'"));
                 var expected = Importers.For(asset, isFolder);
                 if (meta.Importer != expected) problems.Add(new Problem("meta", where, $"importer block is '{meta.Importer}', expected '{expected}'"));
+                else if (expected == "ScriptedImporter")
+                {
+                    var script = Path.Combine(repoRoot, Importers.ScriptedImporterScripts[Path.GetExtension(asset)]) + ".meta";
+                    var scriptGuid = File.Exists(script) ? MetaFile.Parse(File.ReadAllText(script)).Guid : null;
+                    if (scriptGuid == null || !File.ReadAllText(metaPath).Contains($"script: {{fileID: 11500000, guid: {scriptGuid}, type: 3}}"))
+                        problems.Add(new Problem("meta", where, $"ScriptedImporter meta must name its importer script {Importers.ScriptedImporterScripts[Path.GetExtension(asset)]} (guid {scriptGuid})"));
+                }
                 if (!guids.TryGetValue(meta.Guid, out var users)) guids[meta.Guid] = users = new List<string>();
                 users.Add(where);
             }
@@ -51,7 +58,7 @@ public static class MetaRules
     }
 
     /// <summary>Writes a canonical meta for each visible asset under the roots that lacks one; returns the paths written.</summary>
-    public static List<string> WriteMissing(IEnumerable<string> roots)
+    public static List<string> WriteMissing(IEnumerable<string> roots, string projectRoot = null)
     {
         var written = new List<string>();
         foreach (var root in roots)
@@ -60,7 +67,15 @@ public static class MetaRules
                 var metaPath = asset + ".meta";
                 if (File.Exists(metaPath)) continue;
                 bool isFolder = Directory.Exists(asset);
-                File.WriteAllText(metaPath, Importers.CanonicalMeta(Importers.NewGuid(), Importers.For(asset, isFolder), isFolder));
+                string importer = Importers.For(asset, isFolder);
+                string scriptGuid = null;
+                if (importer == "ScriptedImporter")
+                {
+                    var script = Path.Combine(projectRoot ?? "", Importers.ScriptedImporterScripts[Path.GetExtension(asset)]) + ".meta";
+                    if (!File.Exists(script)) throw new FileNotFoundException($"{asset} needs its importer script's meta first", script);
+                    scriptGuid = MetaFile.Parse(File.ReadAllText(script)).Guid;
+                }
+                File.WriteAllText(metaPath, Importers.CanonicalMeta(Importers.NewGuid(), importer, isFolder, scriptGuid));
                 written.Add(metaPath);
             }
         return written;

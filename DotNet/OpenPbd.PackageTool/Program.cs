@@ -16,8 +16,8 @@ switch (command)
         return problems.Count == 0 ? 0 : 1;
     case "metas":
         var roots = args.Length > 1 ? args.Skip(1).Select(Path.GetFullPath).ToArray()
-            : new[] { Path.Combine(root, "Assets"), Path.Combine(root, PackageValidator.PackagePath) };
-        foreach (var written in MetaRules.WriteMissing(roots)) Console.WriteLine("wrote " + MetaRules.Rel(root, written));
+            : new[] { Path.Combine(root, PackageValidator.PackagePath), Path.Combine(root, "Assets") }; // the package first: its importer scripts' metas
+        foreach (var written in MetaRules.WriteMissing(roots, root)) Console.WriteLine("wrote " + MetaRules.Rel(root, written));
         return 0;
     default:
         Console.Error.WriteLine($"unknown command '{command}': use check or metas");

@@ -1,0 +1,48 @@
+using System;
+using System.Linq;
+using System.Reflection;
+using UnityEditor.AssetImporters;
+
+namespace UnityEditor.Harness
+{
+    /// <summary>
+    /// Harness-only (not Unity API): runs [ScriptedImporter]s as the AssetDatabase does, and registers them with the Resources
+    /// shim so that Resources.Load finds the assets they import.
+    /// </summary>
+    public static class ImporterRegistry
+    {
+        /// <summary>The Unity project folder that AssetDatabase paths are relative to.</summary>
+        public static string ProjectRoot;
+
+        /// <summary>Imports <paramref name="assetPath"/> with <paramref name="importer"/>; returns the context (objects and log).</summary>
+        public static AssetImportContext Import(ScriptedImporter importer, string assetPath)
+        {
+            importer.assetPath = assetPath;
+            var ctx = new AssetImportContext(assetPath);
+            importer.OnImportAsset(ctx);
+            return ctx;
+        }
+
+        /// <summary>The objects an import added, and its log, for tests of importers.</summary>
+        public static (UnityEngine.Object main, int objects, string[] warnings, string[] errors) Outcome(AssetImportContext ctx) =>
+            (ctx.mainObject, ctx.Objects.Count,
+             ctx.Log.Where(l => l.Key == UnityEngine.LogType.Warning).Select(l => l.Value).ToArray(),
+             ctx.Log.Where(l => l.Key == UnityEngine.LogType.Error).Select(l => l.Value).ToArray());
+
+        /// <summary>Registers every [ScriptedImporter] of <paramref name="assembly"/> for Resources.Load.</summary>
+        public static void RegisterImporters(Assembly assembly)
+        {
+            foreach (var type in assembly.GetTypes().Where(t => typeof(ScriptedImporter).IsAssignableFrom(t) && !t.IsAbstract))
+            {
+                var attribute = type.GetCustomAttribute<ScriptedImporterAttribute>();
+                if (attribute == null) continue;
+                foreach (var ext in attribute.fileExtensions)
+                {
+                    var importerType = type;
+                    UnityEngine.Harness.ResourceFolders.Importers[ext.TrimStart('.').ToLowerInvariant()] = path =>
+                        Import((ScriptedImporter)Activator.CreateInstance(importerType), path).mainObject;
+                }
+            }
+        }
+    }
+}

@@ -1,0 +1,31 @@
+using System.IO;
+using NUnit.Framework;
+
+/// <summary>
+/// Harness-only: before the package tests run, shows the Resources shim the host project's Assets/Resources folder,
+/// as Unity collects Resources folders from the project (and, in Editor test assemblies, registers the package's
+/// ScriptedImporters, as the AssetDatabase runs them).
+/// </summary>
+[SetUpFixture]
+public sealed class HarnessResources
+{
+    [OneTimeSetUp]
+    public void RegisterResourceFolders()
+    {
+        for (var d = new DirectoryInfo(TestContext.CurrentContext.TestDirectory); d != null; d = d.Parent)
+        {
+            var resources = Path.Combine(d.FullName, "Assets", "Resources");
+            if (Directory.Exists(resources) && Directory.Exists(Path.Combine(d.FullName, "ProjectSettings")))
+            {
+                UnityEngine.Harness.ResourceFolders.Roots.Add(resources);
+#if OPENPBD_HARNESS_EDITOR
+                UnityEditor.Harness.ImporterRegistry.ProjectRoot = d.FullName;
+#endif
+                break;
+            }
+        }
+#if OPENPBD_HARNESS_EDITOR
+        UnityEditor.Harness.ImporterRegistry.RegisterImporters(typeof(OpenPbd.Editor.JBeam.JBeamImporter).Assembly);
+#endif
+    }
+}
