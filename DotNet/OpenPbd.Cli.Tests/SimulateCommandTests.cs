@@ -82,3 +82,48 @@ public class SimulateCommandTests
         Assert.That(output, Does.Contain("3 substeps x 2 iterations, Colored"));
     }
 }
+
+[NonParallelizable]
+public class InspectCommandTests
+{
+    static string Corpus(string name)
+    {
+        for (var d = new DirectoryInfo(TestContext.CurrentContext.TestDirectory); d != null; d = d.Parent)
+        {
+            var path = Path.Combine(d.FullName, "shared", "jbeam-corpus", name);
+            if (File.Exists(path)) return path;
+        }
+        Assert.Ignore("the shared jbeam-corpus folder is not beside this checkout");
+        return null;
+    }
+
+    static (int code, string output) Run(params string[] args)
+    {
+        var saved = Console.Out;
+        var writer = new StringWriter();
+        Console.SetOut(writer);
+        try { return (Program.Main(args), writer.ToString()); }
+        finally { Console.SetOut(saved); }
+    }
+
+    [Test]
+    public void JsonInspectionCountsAJBeamBody()
+    {
+        var (code, output) = Run("inspect", Corpus("ntoff__beamng-mods__hoist_parts.jbeam"), "--json");
+        Assert.That(code, Is.EqualTo(0));
+        using var doc = JsonDocument.Parse(output);
+        var root = doc.RootElement;
+        Assert.That(root.GetProperty("nodes").GetInt32(), Is.EqualTo(12), "nodes(12) in the manifest");
+        Assert.That(root.GetProperty("beams").GetInt32(), Is.EqualTo(40), "beams(40)");
+        Assert.That(root.GetProperty("errors").GetArrayLength(), Is.EqualTo(0));
+        Assert.That(root.GetProperty("mass").GetDouble(), Is.GreaterThan(0));
+    }
+
+    [Test]
+    public void BrokenJBeamExitsWithOneAndListsTheErrorLine()
+    {
+        var (code, output) = Run("inspect", Corpus("webdevred__jbeam_edit__invalid_fender.jbeam"));
+        Assert.That(code, Is.EqualTo(1));
+        Assert.That(output, Does.Contain("invalid_fender.jbeam(10,7): expected key"));
+    }
+}

@@ -42,30 +42,33 @@ namespace OpenPbd.Cli
             int particles = c?.Particles.Count ?? 0;
             if (json)
             {
-                using var stream = Console.OpenStandardOutput();
-                using var w = new Utf8JsonWriter(stream, new JsonWriterOptions { Indented = true, Encoder = System.Text.Encodings.Web.JavaScriptEncoder.UnsafeRelaxedJsonEscaping });
-                w.WriteStartObject();
-                w.WriteString("path", o.Positional[0]);
-                w.WriteStartArray("parts");
-                foreach (var p in parts) w.WriteStringValue(p);
-                w.WriteEndArray();
-                w.WriteNumber("nodes", particles);
-                w.WriteNumber("beams", body.JBeamModel?.Beams.Count ?? c?.Sticks.Count ?? 0);
-                w.WriteNumber("sticks", c?.Sticks.Count ?? 0);
-                w.WriteStartObject("sticksByKind");
-                foreach (var k in kinds) w.WriteNumber(k.Key, k.Value);
-                w.WriteEndObject();
-                w.WriteNumber("pins", c?.Pins.Count ?? 0);
-                w.WriteNumber("triangles", triangles);
-                w.WriteNumber("mass", mass);
-                if (particles > 0)
+                var stream = new MemoryStream();
+                using (var w = new Utf8JsonWriter(stream, new JsonWriterOptions { Indented = true, Encoder = System.Text.Encodings.Web.JavaScriptEncoder.UnsafeRelaxedJsonEscaping }))
                 {
-                    w.WriteStartArray("boundsMin"); w.WriteNumberValue(min.x); w.WriteNumberValue(min.y); w.WriteNumberValue(min.z); w.WriteEndArray();
-                    w.WriteStartArray("boundsMax"); w.WriteNumberValue(max.x); w.WriteNumberValue(max.y); w.WriteNumberValue(max.z); w.WriteEndArray();
+                    w.WriteStartObject();
+                    w.WriteString("path", o.Positional[0]);
+                    w.WriteStartArray("parts");
+                    foreach (var p in parts) w.WriteStringValue(p);
+                    w.WriteEndArray();
+                    w.WriteNumber("nodes", particles);
+                    w.WriteNumber("beams", body.JBeamModel?.Beams.Count ?? c?.Sticks.Count ?? 0);
+                    w.WriteNumber("sticks", c?.Sticks.Count ?? 0);
+                    w.WriteStartObject("sticksByKind");
+                    foreach (var k in kinds) w.WriteNumber(k.Key, k.Value);
+                    w.WriteEndObject();
+                    w.WriteNumber("pins", c?.Pins.Count ?? 0);
+                    w.WriteNumber("triangles", triangles);
+                    w.WriteNumber("mass", mass);
+                    if (particles > 0)
+                    {
+                        w.WriteStartArray("boundsMin"); w.WriteNumberValue(min.x); w.WriteNumberValue(min.y); w.WriteNumberValue(min.z); w.WriteEndArray();
+                        w.WriteStartArray("boundsMax"); w.WriteNumberValue(max.x); w.WriteNumberValue(max.y); w.WriteNumberValue(max.z); w.WriteEndArray();
+                    }
+                    Messages(w, "warnings", body.Warnings);
+                    Messages(w, "errors", body.Errors);
+                    w.WriteEndObject();
                 }
-                Messages(w, "warnings", body.Warnings);
-                Messages(w, "errors", body.Errors);
-                w.WriteEndObject();
+                Console.Out.WriteLine(System.Text.Encoding.UTF8.GetString(stream.ToArray()));
             }
             else
             {
