@@ -86,7 +86,7 @@ namespace OpenPbd.Cli
             return body.Errors.Count == 0 ? 0 : 1;
         }
 
-        static void Messages(Utf8JsonWriter w, string name, List<BodyMessage> messages)
+        static void Messages(Utf8JsonWriter w, string name, List<ConfigMessage> messages)
         {
             w.WriteStartArray(name);
             foreach (var m in messages)
@@ -95,7 +95,7 @@ namespace OpenPbd.Cli
                 w.WriteString("file", m.Source);
                 w.WriteNumber("line", m.Line);
                 w.WriteNumber("column", m.Column);
-                w.WriteString("message", m.Message);
+                w.WriteString("message", string.IsNullOrEmpty(m.Path) ? m.Message : m.Path + ": " + m.Message);
                 w.WriteEndObject();
             }
             w.WriteEndArray();

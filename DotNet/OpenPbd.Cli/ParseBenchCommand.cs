@@ -3,6 +3,7 @@ using System.Collections.Generic;
 using System.Diagnostics;
 using System.IO;
 using System.Linq;
+using OpenPbd.IO;
 using OpenPbd.JBeam;
 
 namespace OpenPbd.Cli
@@ -22,7 +23,7 @@ namespace OpenPbd.Cli
             Console.WriteLine($"{files.Length} files, {bytes / 1e6:F3} MB");
             foreach (var (name, work) in new (string, Action)[]
                      {
-                         ("parse", () => { foreach (var t in texts) JBeamParser.Parse(t.Value, t.Key, new List<JBeamMessage>(), new List<JBeamMessage>()); }),
+                         ("parse", () => { foreach (var t in texts) JBeamParser.Parse(t.Value, t.Key, new List<ConfigMessage>(), new List<ConfigMessage>()); }),
                          ("parse+load+map", () => { foreach (var t in texts) JBeamMapping.ToParticleConfig(JBeamLoader.Load(new[] { t })); }),
                      })
             {

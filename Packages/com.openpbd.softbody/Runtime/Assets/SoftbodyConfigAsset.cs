@@ -38,7 +38,7 @@ namespace OpenPbd.Assets
         /// <summary>Reads the configuration from the stored text.</summary>
         public BodyReadResult Read() => BodyReader.ReadText(m_Text, m_SourceName, m_Format);
 
-        static string[] ToStrings(List<BodyMessage> messages)
+        static string[] ToStrings(List<ConfigMessage> messages)
         {
             var strings = new string[messages.Count];
             for (int i = 0; i < strings.Length; i++) strings[i] = messages[i].ToString();

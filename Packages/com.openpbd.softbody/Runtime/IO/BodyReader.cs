@@ -15,8 +15,8 @@ namespace OpenPbd.IO
         public ParticleConfig Config;
         /// <summary>The JBeam model behind <see cref="Config"/> (triangles, parts, raw sections), when read from JBeam.</summary>
         public JBeamModel JBeamModel;
-        public readonly List<BodyMessage> Warnings = new List<BodyMessage>();
-        public readonly List<BodyMessage> Errors = new List<BodyMessage>();
+        public readonly List<ConfigMessage> Warnings = new List<ConfigMessage>();
+        public readonly List<ConfigMessage> Errors = new List<ConfigMessage>();
         public bool Succeeded => Errors.Count == 0 && Config != null && Config.Particles.Count > 0;
     }
 
@@ -32,7 +32,7 @@ namespace OpenPbd.IO
             if (!Directory.Exists(path) && !File.Exists(path))
             {
                 var missing = new BodyReadResult();
-                missing.Errors.Add(new BodyMessage { Source = path, Message = "no such file or folder" });
+                missing.Errors.Add(new ConfigMessage(path, 0, 0, "no such file or folder"));
                 return missing;
             }
             return FromJBeam(JBeamLoader.LoadPath(path), path);
@@ -46,29 +46,23 @@ namespace OpenPbd.IO
         static BodyReadResult FromJson(ConfigReadResult read)
         {
             var result = new BodyReadResult { Config = read.Config };
-            foreach (var e in read.Errors) result.Errors.Add(Of(e));
-            foreach (var w in read.Warnings) result.Warnings.Add(Of(w));
+            foreach (var e in read.Errors) result.Errors.Add(e);
+            foreach (var w in read.Warnings) result.Warnings.Add(w);
             return result;
         }
 
-        static BodyMessage Of(ConfigMessage m) => new BodyMessage
-        {
-            Source = m.Source, Line = m.Line, Column = m.Column,
-            Message = (string.IsNullOrEmpty(m.Path) ? "" : m.Path + ": ") + m.Message,
-        };
 
         static BodyReadResult FromJBeam(JBeamLoadResult loaded, string source)
         {
             var config = JBeamMapping.ToParticleConfig(loaded);
             var result = new BodyReadResult { JBeamModel = loaded.Model };
-            foreach (var e in loaded.Errors) result.Errors.Add(Of(e));
-            foreach (var w in loaded.Warnings) result.Warnings.Add(Of(w));
+            foreach (var e in loaded.Errors) result.Errors.Add(e);
+            foreach (var w in loaded.Warnings) result.Warnings.Add(w);
             if (config.Particles.Count == 0 && result.Errors.Count == 0)
-                result.Errors.Add(new BodyMessage { Source = source, Message = "no nodes were loaded" });
+                result.Errors.Add(new ConfigMessage(source, 0, 0, "no nodes were loaded"));
             result.Config = config;
             return result;
         }
 
-        static BodyMessage Of(JBeamMessage m) => new BodyMessage { Source = m.Source, Line = m.Line, Column = m.Column, Message = m.Message };
     }
 }

@@ -1,6 +1,9 @@
 namespace OpenPbd.IO
 {
-    /// <summary>An error or warning about a particle configuration, with where it is: source, JSON path, line and column.</summary>
+    /// <summary>
+    /// An error or warning of a reader (JSON configuration or JBeam), with where it is: source, path of the value (JSON path;
+    /// empty for JBeam), line and column.
+    /// </summary>
     public sealed class ConfigMessage
     {
         public ConfigMessage(string source, string path, int line, int column, string message)
@@ -11,6 +14,9 @@ namespace OpenPbd.IO
             Column = column;
             Message = message;
         }
+
+        /// <summary>A message without a value path (the JBeam reader's).</summary>
+        public ConfigMessage(string source, int line, int column, string message) : this(source, "", line, column, message) { }
 
         /// <summary>The file name or label the text came from.</summary>
         public string Source { get; }

@@ -2,6 +2,7 @@ using System;
 using System.Collections.Generic;
 using System.IO;
 using System.Linq;
+using OpenPbd.IO;
 
 namespace OpenPbd.JBeam
 {
@@ -24,13 +25,13 @@ namespace OpenPbd.JBeam
         public static JBeamLoadResult LoadFiles(IEnumerable<string> paths)
         {
             var sources = new List<KeyValuePair<string, string>>();
-            var unreadable = new List<JBeamMessage>();
+            var unreadable = new List<ConfigMessage>();
             foreach (var path in paths)
             {
                 try { sources.Add(new KeyValuePair<string, string>(path, File.ReadAllText(path))); }
                 catch (Exception e) when (e is IOException || e is UnauthorizedAccessException)
                 {
-                    unreadable.Add(new JBeamMessage(path, 0, 0, "cannot read file: " + e.Message));
+                    unreadable.Add(new ConfigMessage(path, 0, 0, "cannot read file: " + e.Message));
                 }
             }
             var result = Load(sources);
@@ -50,13 +51,13 @@ namespace OpenPbd.JBeam
                 {
                     if (member.Value.Kind != JBeamValueKind.Object)
                     {
-                        result.Warnings.Add(new JBeamMessage(source.Key, member.Value.Line, member.Value.Column, $"\"{member.Key}\" is not a part (an object); ignored"));
+                        result.Warnings.Add(new ConfigMessage(source.Key, member.Value.Line, member.Value.Column, $"\"{member.Key}\" is not a part (an object); ignored"));
                         continue;
                     }
                     var part = ReadPart(member.Key, member.Value, source.Key, result.Warnings);
                     if (byName.TryGetValue(part.Name, out var earlier))
                     {
-                        result.Warnings.Add(new JBeamMessage(source.Key, member.Value.Line, member.Value.Column, $"part \"{part.Name}\" is also defined in {earlier.Source}; the last one is used"));
+                        result.Warnings.Add(new ConfigMessage(source.Key, member.Value.Line, member.Value.Column, $"part \"{part.Name}\" is also defined in {earlier.Source}; the last one is used"));
                         result.Model.Parts.Remove(earlier);
                     }
                     byName[part.Name] = part;
@@ -67,7 +68,7 @@ namespace OpenPbd.JBeam
             return result;
         }
 
-        static JBeamPart ReadPart(string name, JBeamValue value, string source, List<JBeamMessage> warnings)
+        static JBeamPart ReadPart(string name, JBeamValue value, string source, List<ConfigMessage> warnings)
         {
             var part = new JBeamPart { Name = name, Source = source, Raw = value };
             foreach (var section in value.Members)
@@ -139,9 +140,9 @@ namespace OpenPbd.JBeam
         static JBeamLocation Where(string source, string part, JBeamTable.Row row) =>
             new JBeamLocation { Source = source, Part = part, Line = row.Value.Line, Column = row.Value.Column };
 
-        static JBeamMessage At(string source, JBeamTable.Row row, string message) => new JBeamMessage(source, row.Value.Line, row.Value.Column, message);
+        static ConfigMessage At(string source, JBeamTable.Row row, string message) => new ConfigMessage(source, row.Value.Line, row.Value.Column, message);
 
-        static void AddTriangle(JBeamPart part, JBeamTable.Row row, string source, string name, string k1, string k2, string k3, List<JBeamMessage> warnings)
+        static void AddTriangle(JBeamPart part, JBeamTable.Row row, string source, string name, string k1, string k2, string k3, List<ConfigMessage> warnings)
         {
             string a = JBeamValues.Text(Cell(row, k1)), b = JBeamValues.Text(Cell(row, k2)), c = JBeamValues.Text(Cell(row, k3));
             if (string.IsNullOrEmpty(a) || string.IsNullOrEmpty(b) || string.IsNullOrEmpty(c)) { warnings.Add(At(source, row, "triangle row without three node ids; skipped")); return; }
@@ -162,7 +163,7 @@ namespace OpenPbd.JBeam
                 {
                     if (slot.Value.Length == 0) continue;
                     if (byName.TryGetValue(slot.Value, out var child)) Choose(child);
-                    else result.Warnings.Add(new JBeamMessage(part.Source, part.Raw.Line, part.Raw.Column, $"slot \"{slot.Key}\" of part \"{part.Name}\": default part \"{slot.Value}\" is not loaded"));
+                    else result.Warnings.Add(new ConfigMessage(part.Source, part.Raw.Line, part.Raw.Column, $"slot \"{slot.Key}\" of part \"{part.Name}\": default part \"{slot.Value}\" is not loaded"));
                 }
             }
             foreach (var root in roots) Choose(root);
@@ -181,13 +182,13 @@ namespace OpenPbd.JBeam
                     node.Z = values.Number(node.Options, "posZ", double.NaN, src);
                     if (!IsFinite(node.X) || !IsFinite(node.Y) || !IsFinite(node.Z))
                     {
-                        result.Warnings.Add(new JBeamMessage(src, node.Location.Line, node.Location.Column, $"node \"{node.Id}\" has no finite position; skipped"));
+                        result.Warnings.Add(new ConfigMessage(src, node.Location.Line, node.Location.Column, $"node \"{node.Id}\" has no finite position; skipped"));
                         continue;
                     }
                     if (nodeIndex.TryGetValue(node.Id, out int existing))
                     {
                         var old = model.Nodes[existing];
-                        result.Warnings.Add(new JBeamMessage(src, node.Location.Line, node.Location.Column, $"duplicate node id \"{node.Id}\" (also at {old.Location}); the last one is used"));
+                        result.Warnings.Add(new ConfigMessage(src, node.Location.Line, node.Location.Column, $"duplicate node id \"{node.Id}\" (also at {old.Location}); the last one is used"));
                         model.Nodes[existing] = node;
                     }
                     else
@@ -202,13 +203,13 @@ namespace OpenPbd.JBeam
                 {
                     var missing = Missing(nodeIndex, beam.Id1, beam.Id2, null);
                     if (missing == null) model.Beams.Add(beam);
-                    else result.Warnings.Add(new JBeamMessage(beam.Location.Source, beam.Location.Line, beam.Location.Column, $"beam {beam.Id1}-{beam.Id2} dropped: node {missing} does not exist"));
+                    else result.Warnings.Add(new ConfigMessage(beam.Location.Source, beam.Location.Line, beam.Location.Column, $"beam {beam.Id1}-{beam.Id2} dropped: node {missing} does not exist"));
                 }
                 foreach (var t in part.Triangles)
                 {
                     var missing = Missing(nodeIndex, t.Id1, t.Id2, t.Id3);
                     if (missing == null) model.Triangles.Add(t);
-                    else result.Warnings.Add(new JBeamMessage(t.Location.Source, t.Location.Line, t.Location.Column, $"triangle {t.Id1}-{t.Id2}-{t.Id3} dropped: node {missing} does not exist"));
+                    else result.Warnings.Add(new ConfigMessage(t.Location.Source, t.Location.Line, t.Location.Column, $"triangle {t.Id1}-{t.Id2}-{t.Id3} dropped: node {missing} does not exist"));
                 }
             }
         }

@@ -41,7 +41,7 @@ namespace OpenPbd.JBeam
                 double mass = values.Number(node.Options, "nodeWeight", DefaultNodeWeight, src);
                 if (!(mass > 0) || double.IsInfinity(mass))
                 {
-                    warnings.Add(new JBeamMessage(src, node.Location.Line, node.Location.Column, $"node \"{node.Id}\": nodeWeight {mass} is not a positive finite mass; {DefaultNodeWeight} kg is used"));
+                    warnings.Add(new ConfigMessage(src, node.Location.Line, node.Location.Column, $"node \"{node.Id}\": nodeWeight {mass} is not a positive finite mass; {DefaultNodeWeight} kg is used"));
                     mass = DefaultNodeWeight;
                 }
                 index[node.Id] = config.Particles.Count;
@@ -54,7 +54,7 @@ namespace OpenPbd.JBeam
                 int a = index[beam.Id1], b = index[beam.Id2];
                 if (a == b)
                 {
-                    warnings.Add(new JBeamMessage(beam.Location.Source, beam.Location.Line, beam.Location.Column, $"beam {beam.Id1}-{beam.Id2} joins a node to itself; dropped"));
+                    warnings.Add(new ConfigMessage(beam.Location.Source, beam.Location.Line, beam.Location.Column, $"beam {beam.Id1}-{beam.Id2} joins a node to itself; dropped"));
                     continue;
                 }
                 AddBeam(config, values, beam, a, b, warnings);
@@ -71,7 +71,7 @@ namespace OpenPbd.JBeam
             return (values.Number(cells, "x", 0, src), values.Number(cells, "y", 0, src), values.Number(cells, "z", 0, src));
         }
 
-        static void AddBeam(ParticleConfig config, JBeamValues values, JBeamBeam beam, int a, int b, List<JBeamMessage> warnings)
+        static void AddBeam(ParticleConfig config, JBeamValues values, JBeamBeam beam, int a, int b, List<ConfigMessage> warnings)
         {
             var o = beam.Options;
             string src = beam.Location.Source;
@@ -82,7 +82,7 @@ namespace OpenPbd.JBeam
             string type = values.Flag(o, "beamType", "|NORMAL", src);
             float rest = math.distance(config.Particles[a].Position, config.Particles[b].Position);
             var limit = new StickLimit { DeformForce = Positive(deform), BreakForce = Positive(strength) };
-            void Warn(string message) => warnings.Add(new JBeamMessage(src, beam.Location.Line, beam.Location.Column, $"beam {beam.Id1}-{beam.Id2}: {message}"));
+            void Warn(string message) => warnings.Add(new ConfigMessage(src, beam.Location.Line, beam.Location.Column, $"beam {beam.Id1}-{beam.Id2}: {message}"));
             if (spring < 0 || double.IsInfinity(spring)) { Warn($"beamSpring {spring} is not a stiffness; {DefaultBeamSpring} is used"); spring = DefaultBeamSpring; }
             if (damp < 0 || double.IsInfinity(damp)) { Warn($"beamDamp {damp} is not a damping; {DefaultBeamDamp} is used"); damp = DefaultBeamDamp; }
             switch (type)

@@ -1,4 +1,5 @@
 using System.Collections.Generic;
+using OpenPbd.IO;
 
 namespace OpenPbd.JBeam
 {
@@ -73,7 +74,7 @@ namespace OpenPbd.JBeam
     public sealed class JBeamLoadResult
     {
         public JBeamModel Model;
-        public readonly List<JBeamMessage> Warnings = new List<JBeamMessage>();
-        public readonly List<JBeamMessage> Errors = new List<JBeamMessage>();
+        public readonly List<ConfigMessage> Warnings = new List<ConfigMessage>();
+        public readonly List<ConfigMessage> Errors = new List<ConfigMessage>();
     }
 }

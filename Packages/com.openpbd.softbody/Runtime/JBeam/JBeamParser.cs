@@ -1,6 +1,7 @@
 using System.Collections.Generic;
 using System.Globalization;
 using System.Text;
+using OpenPbd.IO;
 
 namespace OpenPbd.JBeam
 {
@@ -16,14 +17,14 @@ namespace OpenPbd.JBeam
     {
         readonly string m_Text;
         readonly string m_Source;
-        readonly List<JBeamMessage> m_Warnings;
-        readonly List<JBeamMessage> m_Errors;
+        readonly List<ConfigMessage> m_Warnings;
+        readonly List<ConfigMessage> m_Errors;
         int m_Pos;
         int m_Line = 1;
         int m_LineStart;
         readonly StringBuilder m_Builder = new StringBuilder();
 
-        JBeamParser(string text, string source, List<JBeamMessage> warnings, List<JBeamMessage> errors)
+        JBeamParser(string text, string source, List<ConfigMessage> warnings, List<ConfigMessage> errors)
         {
             m_Text = text ?? "";
             m_Source = source;
@@ -32,7 +33,7 @@ namespace OpenPbd.JBeam
         }
 
         /// <summary>Parses <paramref name="text"/>; the root is always an object (empty when nothing could be read).</summary>
-        public static JBeamValue Parse(string text, string source, List<JBeamMessage> warnings, List<JBeamMessage> errors)
+        public static JBeamValue Parse(string text, string source, List<ConfigMessage> warnings, List<ConfigMessage> errors)
         {
             var parser = new JBeamParser(text, source, warnings, errors);
             return parser.ParseRoot();
@@ -40,8 +41,8 @@ namespace OpenPbd.JBeam
 
         int Column => m_Pos - m_LineStart + 1;
 
-        void Warn(int line, int column, string message) => m_Warnings.Add(new JBeamMessage(m_Source, line, column, message));
-        void Error(int line, int column, string message) => m_Errors.Add(new JBeamMessage(m_Source, line, column, message));
+        void Warn(int line, int column, string message) => m_Warnings.Add(new ConfigMessage(m_Source, line, column, message));
+        void Error(int line, int column, string message) => m_Errors.Add(new ConfigMessage(m_Source, line, column, message));
 
         JBeamValue ParseRoot()
         {

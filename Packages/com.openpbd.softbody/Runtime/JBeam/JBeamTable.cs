@@ -1,4 +1,5 @@
 using System.Collections.Generic;
+using OpenPbd.IO;
 
 namespace OpenPbd.JBeam
 {
@@ -17,12 +18,12 @@ namespace OpenPbd.JBeam
             public JBeamValue Value;
         }
 
-        public static List<Row> Read(JBeamValue section, string sectionName, string source, List<JBeamMessage> warnings)
+        public static List<Row> Read(JBeamValue section, string sectionName, string source, List<ConfigMessage> warnings)
         {
             var rows = new List<Row>();
             if (section == null || section.Kind != JBeamValueKind.Array)
             {
-                if (section != null) warnings.Add(new JBeamMessage(source, section.Line, section.Column, $"section \"{sectionName}\" is not a table; ignored"));
+                if (section != null) warnings.Add(new ConfigMessage(source, section.Line, section.Column, $"section \"{sectionName}\" is not a table; ignored"));
                 return rows;
             }
             string[] header = null;
@@ -38,7 +39,7 @@ namespace OpenPbd.JBeam
                 }
                 if (item.Kind != JBeamValueKind.Array)
                 {
-                    warnings.Add(new JBeamMessage(source, item.Line, item.Column, $"{sectionName}: {item} is neither a row nor a modifier; ignored"));
+                    warnings.Add(new ConfigMessage(source, item.Line, item.Column, $"{sectionName}: {item} is neither a row nor a modifier; ignored"));
                     continue;
                 }
                 if (header == null)
@@ -56,7 +57,7 @@ namespace OpenPbd.JBeam
                 bool rowOptions = n == header.Length + 1 && item.Items[n - 1].Kind == JBeamValueKind.Object;
                 if (n > header.Length && !rowOptions)
                 {
-                    warnings.Add(new JBeamMessage(source, item.Line, item.Column, $"{sectionName}: row of {n} cells for a header of {header.Length}; skipped"));
+                    warnings.Add(new ConfigMessage(source, item.Line, item.Column, $"{sectionName}: row of {n} cells for a header of {header.Length}; skipped"));
                     continue;
                 }
                 var cells = new Dictionary<string, JBeamValue>(running);

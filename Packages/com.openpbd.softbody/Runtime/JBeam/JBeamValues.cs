@@ -1,5 +1,6 @@
 using System.Collections.Generic;
 using System.Globalization;
+using OpenPbd.IO;
 
 namespace OpenPbd.JBeam
 {
@@ -11,16 +12,16 @@ namespace OpenPbd.JBeam
     public sealed class JBeamValues
     {
         readonly IReadOnlyDictionary<string, double> m_Variables;
-        readonly List<JBeamMessage> m_Warnings;
+        readonly List<ConfigMessage> m_Warnings;
 
-        public JBeamValues(IReadOnlyDictionary<string, double> variables, List<JBeamMessage> warnings)
+        public JBeamValues(IReadOnlyDictionary<string, double> variables, List<ConfigMessage> warnings)
         {
             m_Variables = variables;
             m_Warnings = warnings;
         }
 
         void Warn(JBeamValue at, string source, string message) =>
-            m_Warnings.Add(new JBeamMessage(source, at?.Line ?? 0, at?.Column ?? 0, message));
+            m_Warnings.Add(new ConfigMessage(source, at?.Line ?? 0, at?.Column ?? 0, message));
 
         /// <summary>The number in <paramref name="cells"/>[<paramref name="key"/>], or <paramref name="fallback"/> when unset or unreadable.</summary>
         public double Number(Dictionary<string, JBeamValue> cells, string key, double fallback, string source)

@@ -2,6 +2,7 @@ using System.Collections.Generic;
 using System.Linq;
 using NUnit.Framework;
 using OpenPbd.Dynamics;
+using OpenPbd.IO;
 using OpenPbd.JBeam;
 using Unity.Mathematics;
 
@@ -52,7 +53,7 @@ namespace OpenPbd.Editor.Tests.JBeam
 ""unused"": { ""slotType"": ""other"", ""nodes"": [ [""id"", ""posX"", ""posY"", ""posZ""], [""u"", 0, 0, 0] ] },
 }";
 
-        static bool Has(IEnumerable<JBeamMessage> messages, string text) => messages.Any(m => m.Message.Contains(text));
+        static bool Has(IEnumerable<ConfigMessage> messages, string text) => messages.Any(m => m.Message.Contains(text));
 
         [Test]
         public void TablesApplyHeaderModifiersAndRowOptions()
@@ -139,7 +140,7 @@ namespace OpenPbd.Editor.Tests.JBeam
         [Test]
         public void ValuesReadStringsInfinitiesAndFallBackWithWarnings()
         {
-            var warnings = new List<JBeamMessage>();
+            var warnings = new List<ConfigMessage>();
             var values = new JBeamValues(new Dictionary<string, double> { ["$k"] = 5 }, warnings);
             JBeamValue S(string s) => new JBeamValue { Kind = JBeamValueKind.String, String = s, Line = 7, Column = 3 };
             Assert.That(values.Number(S("12.5"), "k", 0, "t"), Is.EqualTo(12.5));

@@ -1,6 +1,7 @@
 using System.Collections.Generic;
 using System.Linq;
 using NUnit.Framework;
+using OpenPbd.IO;
 using OpenPbd.JBeam;
 
 namespace OpenPbd.Editor.Tests.JBeam
@@ -8,10 +9,10 @@ namespace OpenPbd.Editor.Tests.JBeam
     /// <summary>BeamNG's reader rules, one snippet each.</summary>
     public class JBeamParserTests
     {
-        static JBeamValue Parse(string text, out List<JBeamMessage> warnings, out List<JBeamMessage> errors)
+        static JBeamValue Parse(string text, out List<ConfigMessage> warnings, out List<ConfigMessage> errors)
         {
-            warnings = new List<JBeamMessage>();
-            errors = new List<JBeamMessage>();
+            warnings = new List<ConfigMessage>();
+            errors = new List<ConfigMessage>();
             return JBeamParser.Parse(text, "t.jbeam", warnings, errors);
         }
 
