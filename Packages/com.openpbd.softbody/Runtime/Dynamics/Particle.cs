@@ -24,5 +24,8 @@ namespace OpenPbd.Dynamics
 
         /// <summary>External force in N accumulated for the current frame; cleared after each frame.</summary>
         public float3 Force;
+
+        /// <summary>Collision radius in m; 0 uses the collision solver's default radius.</summary>
+        public float Radius;
     }
 }

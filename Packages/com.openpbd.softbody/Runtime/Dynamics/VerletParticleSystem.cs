@@ -21,6 +21,8 @@ namespace OpenPbd.Dynamics
         public NativeArray<float3> Forces;
         public NativeArray<float> Masses;
         public NativeArray<float> InverseMasses;
+        /// <summary>Collision radii (m); 0 means the collision solver's default.</summary>
+        public NativeArray<float> Radii;
         public NativeArray<Stick> Sticks;
         /// <summary>Each stick's XPBD multiplier accumulated over the last substep; its force is lambda / h^2 (N).</summary>
         public NativeArray<float> Lambdas;
@@ -62,6 +64,8 @@ namespace OpenPbd.Dynamics
                 Check.Finite(particles[i].Velocity, $"particles[{i}].Velocity");
                 Check.Positive(particles[i].Mass, $"particles[{i}].Mass");
                 Check.Finite(particles[i].Force, $"particles[{i}].Force");
+                if (!(particles[i].Radius >= 0f) || !math.isfinite(particles[i].Radius))
+                    throw new ArgumentException($"particles[{i}].Radius must be >= 0 and finite, got {particles[i].Radius}", $"particles[{i}].Radius");
             }
             for (int i = 0; i < sticks.Count; i++) ValidateStick(sticks[i], n, $"sticks[{i}]");
             if (limits != null)
@@ -80,6 +84,7 @@ namespace OpenPbd.Dynamics
             Forces = new NativeArray<float3>(n, Allocator.Persistent);
             Masses = new NativeArray<float>(n, Allocator.Persistent);
             InverseMasses = new NativeArray<float>(n, Allocator.Persistent);
+            Radii = new NativeArray<float>(n, Allocator.Persistent);
             for (int i = 0; i < n; i++)
             {
                 Positions[i] = particles[i].Position;
@@ -87,6 +92,7 @@ namespace OpenPbd.Dynamics
                 Forces[i] = particles[i].Force;
                 Masses[i] = particles[i].Mass;
                 InverseMasses[i] = pinned[i] ? 0f : 1f / particles[i].Mass;
+                Radii[i] = particles[i].Radius;
             }
             Sticks = new NativeArray<Stick>(sticks.Count, Allocator.Persistent);
             for (int i = 0; i < sticks.Count; i++)
@@ -132,6 +138,7 @@ namespace OpenPbd.Dynamics
                 Velocity = Velocities[index],
                 Mass = Masses[index],
                 InverseMass = InverseMasses[index],
+                Radius = Radii[index],
                 Force = Forces[index],
             };
         }
@@ -201,6 +208,7 @@ namespace OpenPbd.Dynamics
             if (Forces.IsCreated) Forces.Dispose();
             if (Masses.IsCreated) Masses.Dispose();
             if (InverseMasses.IsCreated) InverseMasses.Dispose();
+            if (Radii.IsCreated) Radii.Dispose();
             if (Sticks.IsCreated) Sticks.Dispose();
             if (Lambdas.IsCreated) Lambdas.Dispose();
             if (Pins.IsCreated) Pins.Dispose();

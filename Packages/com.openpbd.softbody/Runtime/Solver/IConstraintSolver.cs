@@ -18,5 +18,14 @@ namespace OpenPbd.Solver
 
         /// <summary>Schedules one projection of the constraints after <paramref name="dependsOn"/> (colored mode).</summary>
         JobHandle Schedule(VerletParticleSystem system, in SubstepContext context, JobHandle dependsOn);
+
+        /// <summary>
+        /// After the substep's positions and velocities are committed: a velocity pass (e.g. restitution, Müller et al. 2020),
+        /// run on the calling thread; a solver without one returns <paramref name="dependsOn"/>.
+        /// </summary>
+        JobHandle ScheduleVelocityPass(VerletParticleSystem system, in SubstepContext context, JobHandle dependsOn);
+
+        /// <summary>Once per frame after the substeps (e.g. to move kinematic colliders by the frame's motion).</summary>
+        void EndFrame(VerletParticleSystem system, float frameDt);
     }
 }

@@ -8,6 +8,10 @@ namespace OpenPbd.Solver
     {
         public void BeginFrame(VerletParticleSystem system, float frameDt) { }
 
+        public JobHandle ScheduleVelocityPass(VerletParticleSystem system, in SubstepContext context, JobHandle dependsOn) => dependsOn;
+
+        public void EndFrame(VerletParticleSystem system, float frameDt) { }
+
         public void Run(VerletParticleSystem system, in SubstepContext context) => Job(system).Run();
 
         public JobHandle Schedule(VerletParticleSystem system, in SubstepContext context, JobHandle dependsOn) =>

@@ -103,6 +103,7 @@ namespace OpenPbd.Solver
             for (int s = 0; s < step.Substeps; s++)
             {
                 context.HPrevious = PreviousSubstep;
+                context.Time = s * step.H;
                 var integrate = new IntegrateJob
                 {
                     Velocities = System.Velocities,
@@ -133,6 +134,7 @@ namespace OpenPbd.Solver
                         foreach (var solver in m_Solvers) handle = solver.Schedule(System, context, handle);
                     if (plastic) handle = plasticity.Schedule(System.StickCount, 1024, handle);
                     handle = commit.Schedule(System.ParticleCount, 1024, handle);
+                    foreach (var solver in m_Solvers) handle = solver.ScheduleVelocityPass(System, context, handle);
                 }
                 else
                 {
@@ -142,10 +144,12 @@ namespace OpenPbd.Solver
                         foreach (var solver in m_Solvers) solver.Run(System, context);
                     if (plastic) plasticity.Run(System.StickCount);
                     commit.Run(System.ParticleCount);
+                    foreach (var solver in m_Solvers) solver.ScheduleVelocityPass(System, context, default).Complete();
                 }
                 PreviousSubstep = step.H;
             }
             handle.Complete();
+            foreach (var solver in m_Solvers) solver.EndFrame(System, step.SimulatedDt);
             for (int i = 0; i < System.ParticleCount; i++) System.Forces[i] = float3.zero;
             Time += step.SimulatedDt;
             Frame++;

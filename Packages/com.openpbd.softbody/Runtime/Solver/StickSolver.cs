@@ -11,6 +11,10 @@ namespace OpenPbd.Solver
 
         public void BeginFrame(VerletParticleSystem system, float frameDt) { }
 
+        public JobHandle ScheduleVelocityPass(VerletParticleSystem system, in SubstepContext context, JobHandle dependsOn) => dependsOn;
+
+        public void EndFrame(VerletParticleSystem system, float frameDt) { }
+
         public void Run(VerletParticleSystem system, in SubstepContext context) =>
             IJobExtensions.Run(Job(system, context, 0, system.StickCount));
 

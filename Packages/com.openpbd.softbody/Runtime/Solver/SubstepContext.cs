@@ -8,6 +8,9 @@ namespace OpenPbd.Solver
         /// <summary>Substep length h (s).</summary>
         public float H;
 
+        /// <summary>Time from the start of the frame to the start of this substep (s).</summary>
+        public float Time;
+
         /// <summary>1 / H (1/s).</summary>
         public float InvH;
 

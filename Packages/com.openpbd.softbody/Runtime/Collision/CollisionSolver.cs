@@ -1,0 +1,169 @@
+using System;
+using System.Collections.Generic;
+using OpenPbd.Dynamics;
+using OpenPbd.Solver;
+using Unity.Collections;
+using Unity.Jobs;
+using Unity.Mathematics;
+
+namespace OpenPbd.Collision
+{
+    /// <summary>
+    /// Collisions of a body's particles with colliders (<see cref="ContactConstraint"/>), added to a simulation with
+    /// <see cref="SoftbodySimulation.AddConstraintSolver"/>. Once per frame the broad phase keeps only the colliders whose
+    /// bounds (swept over their motion in the frame) overlap the body's swept bounds, and gathers the candidate contacts
+    /// of each particle whose own swept bounds (plus radius and margin) overlap them; each iteration projects the
+    /// candidates, and a velocity pass after each substep applies restitution. Kinematic colliders move by their Velocity
+    /// and AngularVelocity during the frame and are advanced at its end; <see cref="SetCollider"/> re-poses one.
+    /// </summary>
+    public sealed class CollisionSolver : IConstraintSolver, IDisposable
+    {
+        CollisionSettings m_Settings;
+        NativeArray<Contact> m_Contacts;
+        int m_ContactCount;
+
+        public CollisionSolver(IReadOnlyList<ColliderShape> colliders, CollisionSettings settings)
+        {
+            if (colliders == null) throw new ArgumentNullException(nameof(colliders));
+            settings.Validate();
+            m_Settings = settings;
+            for (int i = 0; i < colliders.Count; i++) Validate(colliders[i], $"colliders[{i}]");
+            Colliders = new NativeArray<ColliderShape>(colliders.Count, Allocator.Persistent);
+            for (int i = 0; i < colliders.Count; i++) Colliders[i] = colliders[i];
+            LinearImpulses = new NativeArray<float3>(colliders.Count, Allocator.Persistent);
+            AngularImpulses = new NativeArray<float3>(colliders.Count, Allocator.Persistent);
+            m_Contacts = new NativeArray<Contact>(16, Allocator.Persistent);
+        }
+
+        /// <summary>The colliders' poses at the start of the next frame.</summary>
+        public NativeArray<ColliderShape> Colliders;
+
+        /// <summary>With TwoWayCoupling: the impulse (N s) and angular impulse about its Position that the body gave each collider in the last frame.</summary>
+        public NativeArray<float3> LinearImpulses, AngularImpulses;
+
+        public CollisionSettings Settings => m_Settings;
+
+        /// <summary>Contact candidates gathered for the current frame.</summary>
+        public int CandidateCount => m_ContactCount;
+
+        /// <summary>Colliders the last broad phase found near the body.</summary>
+        public int ActiveColliderCount { get; private set; }
+
+        /// <summary>Re-poses collider <paramref name="index"/> for the next frame (e.g. from a Unity transform).</summary>
+        public void SetCollider(int index, ColliderShape shape)
+        {
+            Check.Index(index, Colliders.Length, nameof(index));
+            Validate(shape, nameof(shape));
+            Colliders[index] = shape;
+        }
+
+        static void Validate(ColliderShape s, string name)
+        {
+            Check.Finite(s.Position, name + ".Position");
+            Check.Finite(s.Velocity, name + ".Velocity");
+            Check.Finite(s.AngularVelocity, name + ".AngularVelocity");
+            if (!math.all(math.isfinite(s.Rotation.value)) || math.abs(math.length(s.Rotation.value) - 1f) > 1e-3f)
+                throw new ArgumentException($"{name}.Rotation must be a unit quaternion, got {s.Rotation}", name + ".Rotation");
+            if (s.Type == ColliderType.Mesh) throw new ArgumentException($"{name}: triangle-mesh colliders are not supported yet", name + ".Type");
+            Check.NonNegative(s.Radius, name + ".Radius");
+            Check.NonNegative(s.HalfHeight, name + ".HalfHeight");
+            Check.Finite(s.HalfExtents, name + ".HalfExtents");
+            if (math.any(s.HalfExtents < 0f)) throw new ArgumentException($"{name}.HalfExtents must be >= 0, got {s.HalfExtents}", name + ".HalfExtents");
+            Check.NonNegative(s.StaticFriction, name + ".StaticFriction");
+            Check.NonNegative(s.DynamicFriction, name + ".DynamicFriction");
+            if (!(s.Restitution >= 0f && s.Restitution <= 1f)) throw new ArgumentException($"{name}.Restitution must be in [0, 1], got {s.Restitution}", name + ".Restitution");
+        }
+
+        public void BeginFrame(VerletParticleSystem system, float frameDt)
+        {
+            for (int c = 0; c < LinearImpulses.Length; c++) { LinearImpulses[c] = float3.zero; AngularImpulses[c] = float3.zero; }
+            int n = system.ParticleCount;
+            var lo = new float3[n];
+            var hi = new float3[n];
+            float3 bodyMin = float.PositiveInfinity, bodyMax = float.NegativeInfinity;
+            for (int i = 0; i < n; i++)
+            {
+                float3 x = system.Positions[i], end = x + system.Velocities[i] * frameDt;
+                float reach = (system.Radii[i] > 0f ? system.Radii[i] : m_Settings.DefaultRadius) + m_Settings.Margin;
+                lo[i] = math.min(x, end) - reach;
+                hi[i] = math.max(x, end) + reach;
+                bodyMin = math.min(bodyMin, lo[i]);
+                bodyMax = math.max(bodyMax, hi[i]);
+            }
+            var candidates = new List<Contact>();
+            int active = 0;
+            for (int c = 0; c < Colliders.Length; c++)
+            {
+                ColliderGeometry.Bounds(Colliders[c], out float3 min0, out float3 max0);
+                ColliderGeometry.Bounds(Colliders[c].At(frameDt), out float3 min1, out float3 max1);
+                float3 cMin = math.min(min0, min1), cMax = math.max(max0, max1);
+                if (!Overlap(cMin, cMax, bodyMin, bodyMax)) continue;
+                active++;
+                for (int i = 0; i < n; i++)
+                    if (system.InverseMasses[i] > 0f && Overlap(cMin, cMax, lo[i], hi[i]))
+                        candidates.Add(new Contact { Particle = i, Collider = c });
+            }
+            ActiveColliderCount = active;
+            if (m_Contacts.Length < candidates.Count)
+            {
+                m_Contacts.Dispose();
+                m_Contacts = new NativeArray<Contact>(math.max(candidates.Count, 2 * m_Contacts.Length), Allocator.Persistent);
+            }
+            for (int k = 0; k < candidates.Count; k++) m_Contacts[k] = candidates[k];
+            m_ContactCount = candidates.Count;
+        }
+
+        static bool Overlap(float3 aMin, float3 aMax, float3 bMin, float3 bMax) => math.all(aMin <= bMax) && math.all(bMin <= aMax);
+
+        ProjectContactsJob Job(VerletParticleSystem system, in SubstepContext context) => new ProjectContactsJob
+        {
+            Positions = system.Positions,
+            Displacements = system.Displacements,
+            Velocities = system.Velocities,
+            InverseMasses = system.InverseMasses,
+            Masses = system.Masses,
+            Radii = system.Radii,
+            Colliders = Colliders,
+            Contacts = m_Contacts,
+            LinearImpulses = LinearImpulses,
+            AngularImpulses = AngularImpulses,
+            ContactCount = m_ContactCount,
+            Time = context.Time,
+            H = context.H,
+            Gravity = context.Gravity,
+            DefaultRadius = m_Settings.DefaultRadius,
+            MaxDepenetrationSpeed = m_Settings.MaxDepenetrationSpeed,
+            TwoWay = m_Settings.TwoWayCoupling,
+        };
+
+        public void Run(VerletParticleSystem system, in SubstepContext context) => Job(system, context).Run();
+
+        public JobHandle Schedule(VerletParticleSystem system, in SubstepContext context, JobHandle dependsOn) => Job(system, context).Schedule(dependsOn);
+
+        public JobHandle ScheduleVelocityPass(VerletParticleSystem system, in SubstepContext context, JobHandle dependsOn) => new ContactVelocityJob
+        {
+            Positions = system.Positions,
+            Velocities = system.Velocities,
+            InverseMasses = system.InverseMasses,
+            Colliders = Colliders,
+            Contacts = m_Contacts,
+            ContactCount = m_ContactCount,
+            TimeAfter = context.Time + context.H,
+            H = context.H,
+            Gravity = math.length(context.Gravity),
+        }.Schedule(dependsOn);
+
+        public void EndFrame(VerletParticleSystem system, float frameDt)
+        {
+            for (int c = 0; c < Colliders.Length; c++) Colliders[c] = Colliders[c].At(frameDt);
+        }
+
+        public void Dispose()
+        {
+            if (Colliders.IsCreated) Colliders.Dispose();
+            if (LinearImpulses.IsCreated) LinearImpulses.Dispose();
+            if (AngularImpulses.IsCreated) AngularImpulses.Dispose();
+            if (m_Contacts.IsCreated) m_Contacts.Dispose();
+        }
+    }
+}
