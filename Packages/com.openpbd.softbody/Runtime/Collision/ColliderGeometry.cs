@@ -12,6 +12,39 @@ namespace OpenPbd.Collision
     {
         static readonly float3 Up = new float3(0f, 1f, 0f);
 
+        /// <summary>Signed distance from <paramref name="p"/> to any collider, meshes included.</summary>
+        public static float SignedDistance(in ColliderShape s, float3 p, in MeshSet meshes, out float3 normal)
+        {
+            if (s.Type != ColliderType.Mesh) return SignedDistance(s, p, out normal);
+            float3 local = math.rotate(math.conjugate(s.Rotation), p - s.Position);
+            float d = MeshGeometry.SignedDistance(meshes, s.MeshIndex, local, out float3 n);
+            normal = math.rotate(s.Rotation, n);
+            return d;
+        }
+
+        /// <summary>The first entry of segment a-b into any collider inflated by <paramref name="inflate"/>, meshes included.</summary>
+        public static bool Raycast(in ColliderShape s, float3 a, float3 b, float inflate, float slop, in MeshSet meshes, out float t, out float3 normal)
+        {
+            if (s.Type != ColliderType.Mesh) return Raycast(s, a, b, inflate, slop, out t, out normal);
+            var inverse = math.conjugate(s.Rotation);
+            bool hit = MeshGeometry.Raycast(meshes, s.MeshIndex, math.rotate(inverse, a - s.Position), math.rotate(inverse, b - s.Position), inflate, slop, out t, out float3 n);
+            normal = math.rotate(s.Rotation, n);
+            return hit;
+        }
+
+        /// <summary>World bounds of any collider, meshes included.</summary>
+        public static void Bounds(in ColliderShape s, in MeshSet meshes, out float3 min, out float3 max)
+        {
+            if (s.Type != ColliderType.Mesh) { Bounds(s, out min, out max); return; }
+            BvhNode root = meshes.Nodes[meshes.Infos[s.MeshIndex].NodeStart];
+            float3 center = 0.5f * (root.Min + root.Max), half = 0.5f * (root.Max - root.Min);
+            var m = new float3x3(s.Rotation);
+            float3 extent = math.abs(m.c0) * half.x + math.abs(m.c1) * half.y + math.abs(m.c2) * half.z;
+            float3 c = s.Position + math.rotate(s.Rotation, center);
+            min = c - extent;
+            max = c + extent;
+        }
+
         /// <summary>Signed distance from <paramref name="p"/> to the surface of a plane, sphere, box or capsule.</summary>
         public static float SignedDistance(in ColliderShape s, float3 p, out float3 normal)
         {

@@ -10,7 +10,7 @@ namespace OpenPbd.Collision
     /// restitution, and an optional kinematic motion (Velocity, AngularVelocity about Position) that moves it during the
     /// frame. Shapes in their local frame: a plane through the origin with normal +y; a sphere of Radius; a box of
     /// HalfExtents; a capsule of Radius around the segment from -HalfHeight to +HalfHeight on y; a triangle mesh
-    /// (<see cref="MeshIndex"/>; triangle meshes are not simulated yet).
+    /// (<see cref="MeshIndex"/> into the solver's list of <see cref="CollisionMesh"/>es).
     /// </summary>
     public struct ColliderShape
     {

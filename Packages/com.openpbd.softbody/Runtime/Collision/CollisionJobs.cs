@@ -16,6 +16,7 @@ namespace OpenPbd.Collision
         [ReadOnly] public NativeArray<float> Masses;
         [ReadOnly] public NativeArray<float> Radii;
         [ReadOnly] public NativeArray<ColliderShape> Colliders;
+        public MeshSet Meshes;
         public NativeArray<Contact> Contacts;
         public NativeArray<float3> LinearImpulses;
         public NativeArray<float3> AngularImpulses;
@@ -38,7 +39,7 @@ namespace OpenPbd.Collision
                 ColliderShape previous = frameStart.At(Time), collider = frameStart.At(Time + H);
                 float r = Radii[i] > 0f ? Radii[i] : DefaultRadius;
                 float3 x0 = Positions[i], dx = Displacements[i], before = dx;
-                if (!ContactConstraint.Project(x0, ref dx, r, collider, previous, H, MaxDepenetrationSpeed, out float3 n)) continue;
+                if (!ContactConstraint.Project(x0, ref dx, r, collider, previous, Meshes, H, MaxDepenetrationSpeed, out float3 n)) continue;
                 if (!contact.Touching)
                 {
                     contact.Touching = true;

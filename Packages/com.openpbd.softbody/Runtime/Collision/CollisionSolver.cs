@@ -19,15 +19,22 @@ namespace OpenPbd.Collision
     public sealed class CollisionSolver : IConstraintSolver, IDisposable
     {
         CollisionSettings m_Settings;
+        MeshSet m_Meshes;
+        readonly int m_MeshCount;
         NativeArray<Contact> m_Contacts;
         int m_ContactCount;
 
-        public CollisionSolver(IReadOnlyList<ColliderShape> colliders, CollisionSettings settings)
+        public CollisionSolver(IReadOnlyList<ColliderShape> colliders, CollisionSettings settings) : this(colliders, null, settings) { }
+
+        /// <summary>Colliders, and the triangle meshes their Mesh colliders' MeshIndex refers to.</summary>
+        public CollisionSolver(IReadOnlyList<ColliderShape> colliders, IReadOnlyList<CollisionMesh> meshes, CollisionSettings settings)
         {
             if (colliders == null) throw new ArgumentNullException(nameof(colliders));
             settings.Validate();
             m_Settings = settings;
+            m_MeshCount = meshes?.Count ?? 0;
             for (int i = 0; i < colliders.Count; i++) Validate(colliders[i], $"colliders[{i}]");
+            m_Meshes = MeshSet.Create(meshes ?? Array.Empty<CollisionMesh>());
             Colliders = new NativeArray<ColliderShape>(colliders.Count, Allocator.Persistent);
             for (int i = 0; i < colliders.Count; i++) Colliders[i] = colliders[i];
             LinearImpulses = new NativeArray<float3>(colliders.Count, Allocator.Persistent);
@@ -57,14 +64,14 @@ namespace OpenPbd.Collision
             Colliders[index] = shape;
         }
 
-        static void Validate(ColliderShape s, string name)
+        void Validate(ColliderShape s, string name)
         {
             Check.Finite(s.Position, name + ".Position");
             Check.Finite(s.Velocity, name + ".Velocity");
             Check.Finite(s.AngularVelocity, name + ".AngularVelocity");
             if (!math.all(math.isfinite(s.Rotation.value)) || math.abs(math.length(s.Rotation.value) - 1f) > 1e-3f)
                 throw new ArgumentException($"{name}.Rotation must be a unit quaternion, got {s.Rotation}", name + ".Rotation");
-            if (s.Type == ColliderType.Mesh) throw new ArgumentException($"{name}: triangle-mesh colliders are not supported yet", name + ".Type");
+            if (s.Type == ColliderType.Mesh) Check.Index(s.MeshIndex, m_MeshCount, name + ".MeshIndex");
             Check.NonNegative(s.Radius, name + ".Radius");
             Check.NonNegative(s.HalfHeight, name + ".HalfHeight");
             Check.Finite(s.HalfExtents, name + ".HalfExtents");
@@ -94,8 +101,8 @@ namespace OpenPbd.Collision
             int active = 0;
             for (int c = 0; c < Colliders.Length; c++)
             {
-                ColliderGeometry.Bounds(Colliders[c], out float3 min0, out float3 max0);
-                ColliderGeometry.Bounds(Colliders[c].At(frameDt), out float3 min1, out float3 max1);
+                ColliderGeometry.Bounds(Colliders[c], m_Meshes, out float3 min0, out float3 max0);
+                ColliderGeometry.Bounds(Colliders[c].At(frameDt), m_Meshes, out float3 min1, out float3 max1);
                 float3 cMin = math.min(min0, min1), cMax = math.max(max0, max1);
                 if (!Overlap(cMin, cMax, bodyMin, bodyMax)) continue;
                 active++;
@@ -124,6 +131,7 @@ namespace OpenPbd.Collision
             Masses = system.Masses,
             Radii = system.Radii,
             Colliders = Colliders,
+            Meshes = m_Meshes,
             Contacts = m_Contacts,
             LinearImpulses = LinearImpulses,
             AngularImpulses = AngularImpulses,
@@ -164,6 +172,7 @@ namespace OpenPbd.Collision
             if (LinearImpulses.IsCreated) LinearImpulses.Dispose();
             if (AngularImpulses.IsCreated) AngularImpulses.Dispose();
             if (m_Contacts.IsCreated) m_Contacts.Dispose();
+            m_Meshes.Dispose();
         }
     }
 }
