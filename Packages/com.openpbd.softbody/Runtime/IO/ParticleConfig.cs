@@ -1,4 +1,5 @@
 using System.Collections.Generic;
+using OpenPbd.Collision;
 using OpenPbd.Dynamics;
 using OpenPbd.Solver;
 
@@ -18,11 +19,20 @@ namespace OpenPbd.IO
         /// <summary>Plastic and breaking limits, one per stick, or empty when no stick yields or breaks.</summary>
         public readonly List<StickLimit> Limits = new List<StickLimit>();
 
-        /// <summary>A new simulation of this graph; each particle starts with its velocity, consistently for Verlet.</summary>
+        /// <summary>Colliders of the scene, and the meshes their Mesh colliders refer to.</summary>
+        public readonly List<ColliderShape> Colliders = new List<ColliderShape>();
+        public readonly List<CollisionMesh> Meshes = new List<CollisionMesh>();
+        public CollisionSettings Collision = CollisionSettings.Default;
+
+        /// <summary>
+        /// A new simulation of this graph (with a <see cref="CollisionSolver"/> it owns when there are colliders); each
+        /// particle starts with its velocity, consistently for Verlet.
+        /// </summary>
         public SoftbodySimulation CreateSimulation()
         {
             var system = new VerletParticleSystem(Particles, Sticks, Pins, Limits.Count > 0 ? Limits : null);
             var simulation = new SoftbodySimulation(system, Solver);
+            if (Colliders.Count > 0) simulation.AddConstraintSolver(new CollisionSolver(Colliders, Meshes, Collision), true);
             for (int i = 0; i < Particles.Count; i++) simulation.SetVelocity(i, Particles[i].Velocity);
             return simulation;
         }

@@ -4,6 +4,8 @@ using System.Globalization;
 using System.IO;
 using Newtonsoft.Json;
 using Newtonsoft.Json.Linq;
+using System.Linq;
+using OpenPbd.Collision;
 using OpenPbd.Dynamics;
 using OpenPbd.Solver;
 using Unity.Mathematics;
@@ -22,10 +24,11 @@ namespace OpenPbd.IO
         public const string Format = "openpbd-softbody";
         public const int Version = 1;
 
-        static readonly string[] RootKeys = { "format", "version", "solver", "defaults", "particles", "sticks" };
-        static readonly string[] SolverKeys = { "dt", "substeps", "iterations", "gravity", "drag", "maxSpeed", "maxSubstepDt", "maxFrameDt", "correctPbdStiffness", "mode" };
+        static readonly string[] RootKeys = { "format", "version", "solver", "defaults", "particles", "sticks", "colliders" };
+        static readonly string[] SolverKeys = { "dt", "substeps", "iterations", "gravity", "drag", "maxSpeed", "maxSubstepDt", "maxFrameDt", "correctPbdStiffness", "mode", "radius", "maxDepenetrationSpeed" };
         static readonly string[] DefaultKeys = { "mass", "compliance", "damping", "stiffness", "kind" };
-        static readonly string[] ParticleKeys = { "id", "position", "mass", "fixed", "velocity" };
+        static readonly string[] ParticleKeys = { "id", "position", "mass", "fixed", "velocity", "radius" };
+        static readonly string[] ColliderKeys = { "type", "point", "normal", "center", "radius", "halfExtents", "rotation", "a", "b", "vertices", "triangles", "friction", "staticFriction", "dynamicFriction", "restitution", "velocity", "angularVelocity" };
         static readonly string[] StickKeys = { "a", "b", "compliance", "stiffness", "damping", "restLength", "kind" };
 
         public static ConfigReadResult ReadFile(string path)
@@ -73,9 +76,11 @@ namespace OpenPbd.IO
             var version = ctx.Int(root, "version", true);
             if (version.HasValue && version.Value != Version) ctx.Error(root["version"], $"version {version} is not supported (this reader reads {Version})");
             config.Solver = ReadSolver(ctx, root["solver"]);
+            config.Collision = ReadCollisionSettings(ctx, root["solver"] as JObject);
             var defaults = ReadDefaults(ctx, root["defaults"]);
             var ids = ReadParticles(ctx, root, config, defaults);
             ReadSticks(ctx, root, config, defaults, ids);
+            ReadColliders(ctx, root, config);
             return ctx.Result(config);
         }
 
@@ -99,12 +104,25 @@ namespace OpenPbd.IO
             else if (mode == "colored") s.Mode = SolverMode.Colored;
             else if (mode != null) ctx.Error(o["mode"], $"mode must be \"sequential\" or \"colored\", got \"{mode}\"");
             try { s.Validate(); }
-            catch (ArgumentException e)
-            {
-                var key = char.ToLowerInvariant(e.ParamName[0]) + e.ParamName.Substring(1);
-                ctx.Error(o[key] ?? o, e.Message.Split('\n')[0].Split(new[] { " (Parameter" }, StringSplitOptions.None)[0].Replace(e.ParamName, key));
-            }
+            catch (ArgumentException e) { ReportSetting(ctx, o, e); }
             return s;
+        }
+
+        static CollisionSettings ReadCollisionSettings(Context ctx, JObject o)
+        {
+            var c = CollisionSettings.Default;
+            if (o == null) return c;
+            c.DefaultRadius = ctx.Float(o, "radius") ?? c.DefaultRadius;
+            c.MaxDepenetrationSpeed = ctx.Float(o, "maxDepenetrationSpeed") ?? c.MaxDepenetrationSpeed;
+            if (!(c.DefaultRadius >= 0f)) ctx.Error(o["radius"], $"radius must be >= 0, got {c.DefaultRadius}");
+            if (!(c.MaxDepenetrationSpeed > 0f)) ctx.Error(o["maxDepenetrationSpeed"], $"maxDepenetrationSpeed must be positive, got {c.MaxDepenetrationSpeed}");
+            return c;
+        }
+
+        static void ReportSetting(Context ctx, JObject o, ArgumentException e)
+        {
+            var key = char.ToLowerInvariant(e.ParamName[0]) + e.ParamName.Substring(1);
+            ctx.Error(o[key] ?? o, e.Message.Split('\n')[0].Split(new[] { " (Parameter" }, StringSplitOptions.None)[0].Replace(e.ParamName, key));
         }
 
         struct Defaults
@@ -146,6 +164,8 @@ namespace OpenPbd.IO
                 var id = ctx.Id(p, "id");
                 var position = ctx.Vector(p, "position", true);
                 var mass = ctx.Float(p, "mass") ?? defaults.Mass;
+                var radius = ctx.Float(p, "radius") ?? 0f;
+                if (!(radius >= 0f)) ctx.Error(p["radius"], $"radius must be >= 0, got {radius}");
                 var velocity = ctx.Vector(p, "velocity") ?? float3.zero;
                 bool isFixed = ctx.Bool(p, "fixed") ?? false;
                 if (!(mass > 0f)) ctx.Error(p["mass"] ?? (JToken)p, $"mass must be positive, got {mass}");
@@ -154,7 +174,7 @@ namespace OpenPbd.IO
                 ids[id] = config.Particles.Count;
                 if (isFixed) config.Pins.Add(new Pin { Particle = config.Particles.Count, Anchor = position.Value });
                 config.ParticleIds.Add(id);
-                config.Particles.Add(new Particle { Position = position.Value, Velocity = velocity, Mass = mass });
+                config.Particles.Add(new Particle { Position = position.Value, Velocity = velocity, Mass = mass, Radius = math.max(radius, 0f) });
             }
             return ids;
         }
@@ -204,6 +224,129 @@ namespace OpenPbd.IO
                 if (!(stick.Damping >= 0f)) ctx.Error(s["damping"] ?? (JToken)s, $"damping must be >= 0, got {stick.Damping}");
                 if (!(stick.Stiffness >= 0f && stick.Stiffness <= 1f)) ctx.Error(s["stiffness"] ?? (JToken)s, $"stiffness must be in [0, 1], got {stick.Stiffness}");
                 config.Sticks.Add(stick);
+            }
+        }
+
+        static void ReadColliders(Context ctx, JObject root, ParticleConfig config)
+        {
+            var array = ctx.Array(root, "colliders", false);
+            if (array == null) return;
+            foreach (var item in array)
+            {
+                if (!(item is JObject c)) { ctx.Error(item, "a collider must be an object"); continue; }
+                ctx.Unknown(c, ColliderKeys);
+                var type = ctx.String(c, "type", true);
+                ColliderShape shape;
+                switch (type)
+                {
+                    case null: continue;
+                    case "plane":
+                    {
+                        var point = ctx.Vector(c, "point", true);
+                        var normal = ctx.Vector(c, "normal", true);
+                        if (!point.HasValue || !normal.HasValue) continue;
+                        if (math.lengthsq(normal.Value) < 1e-12f) { ctx.Error(c["normal"], "normal must not be zero"); continue; }
+                        shape = ColliderShape.Plane(point.Value, normal.Value);
+                        break;
+                    }
+                    case "sphere":
+                    {
+                        var center = ctx.Vector(c, "center", true);
+                        var radius = PositiveFloat(ctx, c, "radius");
+                        if (!center.HasValue || !radius.HasValue) continue;
+                        shape = ColliderShape.Sphere(center.Value, radius.Value);
+                        break;
+                    }
+                    case "box":
+                    {
+                        var center = ctx.Vector(c, "center", true);
+                        var half = ctx.Vector(c, "halfExtents", true);
+                        var rotation = Rotation(ctx, c);
+                        if (!center.HasValue || !half.HasValue || !rotation.HasValue) continue;
+                        if (math.any(half.Value < 0f)) { ctx.Error(c["halfExtents"], $"halfExtents must be >= 0, got {half.Value}"); continue; }
+                        shape = ColliderShape.Box(center.Value, half.Value, rotation.Value);
+                        break;
+                    }
+                    case "capsule":
+                    {
+                        var a = ctx.Vector(c, "a", true);
+                        var b = ctx.Vector(c, "b", true);
+                        var radius = PositiveFloat(ctx, c, "radius");
+                        if (!a.HasValue || !b.HasValue || !radius.HasValue) continue;
+                        shape = ColliderShape.Capsule(a.Value, b.Value, radius.Value);
+                        break;
+                    }
+                    case "mesh":
+                    {
+                        var mesh = ReadMesh(ctx, c);
+                        var rotation = Rotation(ctx, c);
+                        if (mesh == null || !rotation.HasValue) continue;
+                        shape = ColliderShape.Mesh(config.Meshes.Count, ctx.Vector(c, "center") ?? float3.zero, rotation.Value);
+                        config.Meshes.Add(mesh);
+                        break;
+                    }
+                    default:
+                        ctx.Error(c["type"], $"type must be plane, sphere, box, capsule or mesh, got \"{type}\"");
+                        continue;
+                }
+                float friction = ctx.Float(c, "friction") ?? 0.5f;
+                shape.StaticFriction = ctx.Float(c, "staticFriction") ?? friction;
+                shape.DynamicFriction = ctx.Float(c, "dynamicFriction") ?? friction;
+                shape.Restitution = ctx.Float(c, "restitution") ?? 0f;
+                shape.Velocity = ctx.Vector(c, "velocity") ?? float3.zero;
+                shape.AngularVelocity = ctx.Vector(c, "angularVelocity") ?? float3.zero;
+                if (!(shape.StaticFriction >= 0f) || !(shape.DynamicFriction >= 0f)) ctx.Error(c, "friction must be >= 0");
+                if (!(shape.Restitution >= 0f && shape.Restitution <= 1f)) ctx.Error(c["restitution"], $"restitution must be in [0, 1], got {shape.Restitution}");
+                config.Colliders.Add(shape);
+            }
+        }
+
+        static float? PositiveFloat(Context ctx, JObject o, string key)
+        {
+            if (o[key] == null) { ctx.Error(o, $"missing required \"{key}\""); return null; }
+            var v = ctx.Float(o, key);
+            if (v.HasValue && !(v.Value > 0f)) { ctx.Error(o[key], $"{key} must be positive, got {v.Value}"); return null; }
+            return v;
+        }
+
+        static quaternion? Rotation(Context ctx, JObject o)
+        {
+            var token = o["rotation"];
+            if (token == null) return quaternion.identity;
+            if (!(token is JArray a) || a.Count != 4 || a.Any(x => x.Type != JTokenType.Float && x.Type != JTokenType.Integer))
+            {
+                ctx.Error(token, "rotation must be a quaternion [x, y, z, w]");
+                return null;
+            }
+            var q = new float4(a[0].Value<float>(), a[1].Value<float>(), a[2].Value<float>(), a[3].Value<float>());
+            if (!(math.lengthsq(q) > 1e-12f) || !math.all(math.isfinite(q))) { ctx.Error(token, "rotation must be a non-zero finite quaternion"); return null; }
+            return math.normalize(new quaternion(q));
+        }
+
+        static CollisionMesh ReadMesh(Context ctx, JObject o)
+        {
+            var vertices = ctx.Array(o, "vertices", true);
+            var triangles = ctx.Array(o, "triangles", true);
+            if (vertices == null || triangles == null) return null;
+            var vs = new List<float3>();
+            foreach (var v in vertices)
+            {
+                if (!(v is JArray va) || va.Count != 3 || va.Any(x => x.Type != JTokenType.Float && x.Type != JTokenType.Integer)) { ctx.Error(v, "a vertex must be [x, y, z]"); return null; }
+                vs.Add(new float3(va[0].Value<float>(), va[1].Value<float>(), va[2].Value<float>()));
+            }
+            var ts = new List<int3>();
+            foreach (var t in triangles)
+            {
+                if (!(t is JArray ta) || ta.Count != 3 || ta.Any(x => x.Type != JTokenType.Integer)) { ctx.Error(t, "a triangle must be [i, j, k] vertex indices"); return null; }
+                var tri = new int3(ta[0].Value<int>(), ta[1].Value<int>(), ta[2].Value<int>());
+                if (math.any(tri < 0) || math.any(tri >= vs.Count)) { ctx.Error(t, $"triangle {tri} names a vertex outside [0, {vs.Count})"); return null; }
+                ts.Add(tri);
+            }
+            try { return new CollisionMesh(vs, ts); }
+            catch (ArgumentException e)
+            {
+                ctx.Error(o, "bad mesh: " + e.Message.Split(new[] { " (Parameter" }, StringSplitOptions.None)[0]);
+                return null;
             }
         }
 

@@ -15,6 +15,7 @@ namespace OpenPbd.Solver
     public sealed class SoftbodySimulation : IDisposable
     {
         readonly List<IConstraintSolver> m_Solvers = new List<IConstraintSolver>();
+        readonly List<IDisposable> m_Owned = new List<IDisposable>();
         readonly bool m_OwnsSystem;
         SolverSettings m_Settings;
 
@@ -74,11 +75,22 @@ namespace OpenPbd.Solver
             return System.Velocities[index];
         }
 
-        /// <summary>Adds a constraint kind, projected after the sticks and before the pins in each iteration.</summary>
-        public void AddConstraintSolver(IConstraintSolver solver)
+        /// <summary>
+        /// Adds a constraint kind, projected after the sticks and before the pins in each iteration; an
+        /// <paramref name="owned"/> solver is disposed with the simulation.
+        /// </summary>
+        public void AddConstraintSolver(IConstraintSolver solver, bool owned = false)
         {
             if (solver == null) throw new ArgumentNullException(nameof(solver));
             m_Solvers.Insert(m_Solvers.Count - 1, solver);
+            if (owned && solver is IDisposable disposable) m_Owned.Add(disposable);
+        }
+
+        /// <summary>The added solver of type <typeparamref name="T"/>, or null.</summary>
+        public T GetConstraintSolver<T>() where T : class, IConstraintSolver
+        {
+            foreach (var solver in m_Solvers) if (solver is T t) return t;
+            return null;
         }
 
         /// <summary>Steps one frame of <see cref="SolverSettings.Dt"/>.</summary>
@@ -167,6 +179,8 @@ namespace OpenPbd.Solver
 
         public void Dispose()
         {
+            foreach (var owned in m_Owned) owned.Dispose();
+            m_Owned.Clear();
             if (m_OwnsSystem) System.Dispose();
         }
     }
