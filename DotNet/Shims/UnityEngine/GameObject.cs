@@ -18,6 +18,9 @@ namespace UnityEngine
 
         public Transform transform { get; }
 
+        /// <summary>The layer (0-31) used by physics layer masks.</summary>
+        public int layer { get; set; }
+
         public T AddComponent<T>() where T : Component, new()
         {
             if (typeof(T) == typeof(Transform)) throw new InvalidOperationException("A GameObject already has a Transform");

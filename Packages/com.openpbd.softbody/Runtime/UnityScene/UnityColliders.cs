@@ -1,0 +1,102 @@
+using System.Collections.Generic;
+using OpenPbd.Collision;
+using Unity.Mathematics;
+using UnityEngine;
+
+namespace OpenPbd.UnityScene
+{
+    /// <summary>
+    /// Maps the scene's Unity colliders to the solver's <see cref="ColliderShape"/>s: BoxCollider (center, size, lossy
+    /// scale, rotation), SphereCollider (radius times the largest absolute scale, as Unity does), CapsuleCollider
+    /// (direction axis, height including the caps, radius times the larger of the other two scales), MeshCollider
+    /// (sharedMesh with the lossy scale baked into its vertices). A Rigidbody's point velocity and angular velocity become
+    /// the collider's kinematic motion; its PhysicMaterial gives the friction and restitution.
+    /// </summary>
+    public static class UnityColliders
+    {
+        /// <summary>Unity's default friction when a collider has no PhysicMaterial.</summary>
+        public const float DefaultFriction = 0.6f;
+
+        /// <summary>The enabled, non-trigger colliders overlapping <paramref name="region"/> on the layers of <paramref name="layerMask"/>.</summary>
+        public static List<Collider> Gather(Bounds region, int layerMask)
+        {
+            var found = new List<Collider>();
+            foreach (var c in Physics.OverlapBox(region.center, region.extents, Quaternion.identity, layerMask))
+                if (c.enabled && !c.isTrigger && (c is BoxCollider || c is SphereCollider || c is CapsuleCollider || c is MeshCollider))
+                    found.Add(c);
+            return found;
+        }
+
+        static float3 F(Vector3 v) => new float3(v.x, v.y, v.z);
+        static quaternion Q(Quaternion q) => new quaternion(q.x, q.y, q.z, q.w);
+
+        /// <summary>The shape of <paramref name="collider"/>; a MeshCollider's mesh is appended to <paramref name="meshes"/>.</summary>
+        public static bool TryConvert(Collider collider, List<CollisionMesh> meshes, out ColliderShape shape)
+        {
+            var t = collider.transform;
+            float3 scale = math.abs(F(t.lossyScale));
+            quaternion rotation = Q(t.rotation);
+            switch (collider)
+            {
+                case BoxCollider box:
+                    shape = ColliderShape.Box(F(t.TransformPoint(box.center)), 0.5f * math.abs(F(box.size)) * scale, rotation);
+                    break;
+                case SphereCollider sphere:
+                    shape = ColliderShape.Sphere(F(t.TransformPoint(sphere.center)), sphere.radius * math.cmax(scale));
+                    break;
+                case CapsuleCollider capsule:
+                {
+                    int axis = math.clamp(capsule.direction, 0, 2);
+                    float radius = capsule.radius * math.max(scale[(axis + 1) % 3], scale[(axis + 2) % 3]);
+                    float half = math.max(0f, 0.5f * capsule.height * scale[axis] - radius);
+                    var local = new float3();
+                    local[axis] = 1f;
+                    float3 direction = math.rotate(rotation, local), center = F(t.TransformPoint(capsule.center));
+                    shape = ColliderShape.Capsule(center - direction * half, center + direction * half, radius);
+                    break;
+                }
+                case MeshCollider meshCollider when meshCollider.sharedMesh != null && meshCollider.sharedMesh.triangles.Length >= 3:
+                {
+                    var mesh = meshCollider.sharedMesh;
+                    var vertices = new float3[mesh.vertices.Length];
+                    for (int i = 0; i < vertices.Length; i++) vertices[i] = F(mesh.vertices[i]) * F(t.lossyScale);
+                    var triangles = new int3[mesh.triangles.Length / 3];
+                    for (int i = 0; i < triangles.Length; i++) triangles[i] = new int3(mesh.triangles[3 * i], mesh.triangles[3 * i + 1], mesh.triangles[3 * i + 2]);
+                    shape = ColliderShape.Mesh(meshes.Count, F(t.position), rotation);
+                    meshes.Add(new CollisionMesh(vertices, triangles));
+                    break;
+                }
+                default:
+                    shape = default;
+                    return false;
+            }
+            var material = collider.sharedMaterial;
+            shape.StaticFriction = material != null ? material.staticFriction : DefaultFriction;
+            shape.DynamicFriction = material != null ? material.dynamicFriction : DefaultFriction;
+            shape.Restitution = material != null ? math.saturate(material.bounciness) : 0f;
+            var body = collider.attachedRigidbody;
+            if (body != null)
+            {
+                shape.Velocity = F(body.GetPointVelocity(new Vector3(shape.Position.x, shape.Position.y, shape.Position.z)));
+                shape.AngularVelocity = F(body.angularVelocity);
+            }
+            return true;
+        }
+
+        /// <summary>
+        /// Two-way coupling: applies the impulses the body gave each collider in the last frame (a solver with
+        /// TwoWayCoupling) to the colliders' non-kinematic Rigidbodies, at the collider positions they were measured about.
+        /// </summary>
+        public static void ApplyImpulses(CollisionSolver solver, IReadOnlyList<Collider> colliders)
+        {
+            for (int i = 0; i < colliders.Count && i < solver.Colliders.Length; i++)
+            {
+                var body = colliders[i].attachedRigidbody;
+                if (body == null || body.isKinematic) continue;
+                float3 j = solver.LinearImpulses[i], l = solver.AngularImpulses[i], at = solver.Colliders[i].Position;
+                body.AddForceAtPosition(new Vector3(j.x, j.y, j.z), new Vector3(at.x, at.y, at.z), ForceMode.Impulse);
+                body.AddTorque(new Vector3(l.x, l.y, l.z), ForceMode.Impulse);
+            }
+        }
+    }
+}

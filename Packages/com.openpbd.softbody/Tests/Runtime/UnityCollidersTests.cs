@@ -1,0 +1,160 @@
+using System.Collections.Generic;
+using NUnit.Framework;
+using OpenPbd.Collision;
+using OpenPbd.Dynamics;
+using OpenPbd.Solver;
+using OpenPbd.UnityScene;
+using Unity.Mathematics;
+using UnityEngine;
+
+namespace OpenPbd.Tests
+{
+    /// <summary>Unity colliders map to solver shapes with their transforms' scale and rotation.</summary>
+    public class UnityCollidersTests
+    {
+        readonly List<GameObject> m_Objects = new List<GameObject>();
+
+        GameObject Make(string name, Vector3 position, Quaternion rotation, Vector3 scale)
+        {
+            var go = new GameObject(name);
+            go.transform.position = position;
+            go.transform.rotation = rotation;
+            go.transform.localScale = scale;
+            m_Objects.Add(go);
+            return go;
+        }
+
+        [TearDown]
+        public void DestroyObjects()
+        {
+            foreach (var go in m_Objects) Object.DestroyImmediate(go);
+            m_Objects.Clear();
+        }
+
+        static ColliderShape Convert(Collider c)
+        {
+            Assert.That(UnityColliders.TryConvert(c, new List<CollisionMesh>(), out var shape), Is.True);
+            return shape;
+        }
+
+        static float Distance(ColliderShape s, Vector3 p) => ColliderGeometry.SignedDistance(s, new float3(p.x, p.y, p.z), out _);
+
+        [Test]
+        public void ScaledRotatedBoxKeepsItsWorldFaces()
+        {
+            var go = Make("box", new Vector3(1f, 2f, 3f), Quaternion.Euler(0f, 90f, 0f), new Vector3(2f, 1f, 4f));
+            var box = go.AddComponent<BoxCollider>();
+            box.center = new Vector3(0f, 0.5f, 0f);
+            box.size = new Vector3(1f, 1f, 0.5f);
+            var shape = Convert(box);
+            // Local x spans 2 m and local z 2 m after scaling; yaw 90 turns local z onto world x.
+            Assert.That(Distance(shape, go.transform.TransformPoint(new Vector3(0.5f, 0.5f, 0f))), Is.EqualTo(0f).Within(1e-5f), "+x face");
+            Assert.That(Distance(shape, go.transform.TransformPoint(new Vector3(0f, 1f, 0f))), Is.EqualTo(0f).Within(1e-5f), "top face");
+            Assert.That(Distance(shape, go.transform.TransformPoint(new Vector3(0f, 0.5f, 0.25f))), Is.EqualTo(0f).Within(1e-5f), "+z face");
+            Assert.That(Distance(shape, go.transform.TransformPoint(new Vector3(0f, 0.5f, 0f))), Is.EqualTo(-0.5f).Within(1e-5f), "center: half the 1 m height inside");
+        }
+
+        [Test]
+        public void SphereRadiusScalesByTheLargestAxis()
+        {
+            var go = Make("sphere", new Vector3(0f, 1f, 0f), Quaternion.identity, new Vector3(1f, -3f, 2f));
+            var sphere = go.AddComponent<SphereCollider>();
+            sphere.radius = 0.5f;
+            Assert.That(Convert(sphere).Radius, Is.EqualTo(1.5f));
+        }
+
+        [TestCase(0)]
+        [TestCase(1)]
+        [TestCase(2)]
+        public void CapsuleFollowsItsDirectionAxisAndScale(int direction)
+        {
+            var go = Make("capsule", new Vector3(0f, 0f, 5f), Quaternion.Euler(0f, 0f, 90f), new Vector3(2f, 2f, 2f));
+            var capsule = go.AddComponent<CapsuleCollider>();
+            capsule.direction = direction;
+            capsule.radius = 0.25f;
+            capsule.height = 2f;
+            var shape = Convert(capsule);
+            Assert.That(shape.Radius, Is.EqualTo(0.5f));
+            Assert.That(shape.HalfHeight, Is.EqualTo(1.5f).Within(1e-5f), "height 4 m with caps of 0.5 m");
+            var local = Vector3.zero;
+            local[direction] = 1f; // the tip: half the unscaled height along the axis
+            Assert.That(Distance(shape, go.transform.TransformPoint(Vector3.zero)), Is.EqualTo(-0.5f).Within(1e-5f), "center: a radius deep");
+            Assert.That(Distance(shape, go.transform.TransformPoint(local)), Is.EqualTo(0f).Within(1e-5f), "tip of the cap");
+        }
+
+        [Test]
+        public void MeshColliderBakesTheScale()
+        {
+            var go = Make("mesh", Vector3.zero, Quaternion.identity, new Vector3(2f, 2f, 2f));
+            var collider = go.AddComponent<MeshCollider>();
+            collider.sharedMesh = new Mesh
+            {
+                vertices = new[] { new Vector3(0f, 0f, 0f), new Vector3(1f, 0f, 0f), new Vector3(0f, 0f, 1f) },
+                triangles = new[] { 0, 2, 1 },
+            };
+            var meshes = new List<CollisionMesh>();
+            Assert.That(UnityColliders.TryConvert(collider, meshes, out var shape), Is.True);
+            Assert.That(meshes[0].Vertices[1].x, Is.EqualTo(2f));
+            Assert.That(shape.MeshIndex, Is.EqualTo(0));
+        }
+
+        [Test]
+        public void RigidbodyMotionAndMaterialCarryOver()
+        {
+            var go = Make("mover", new Vector3(0f, 0f, 0f), Quaternion.identity, Vector3.one);
+            var body = go.AddComponent<Rigidbody>();
+            body.velocity = new Vector3(1f, 0f, 0f);
+            body.angularVelocity = new Vector3(0f, 2f, 0f);
+            var sphere = go.AddComponent<SphereCollider>();
+            sphere.center = new Vector3(0f, 0f, 1f);
+            sphere.sharedMaterial = new PhysicMaterial { staticFriction = 0.9f, dynamicFriction = 0.4f, bounciness = 0.3f };
+            var shape = Convert(sphere);
+            Assert.That(shape.Velocity.x, Is.EqualTo(1f + 2f).Within(1e-5f), "v + w x r at the collider's center");
+            Assert.That(shape.AngularVelocity.y, Is.EqualTo(2f));
+            Assert.That(shape.StaticFriction, Is.EqualTo(0.9f));
+            Assert.That(shape.DynamicFriction, Is.EqualTo(0.4f));
+            Assert.That(shape.Restitution, Is.EqualTo(0.3f));
+        }
+
+        [Test]
+        public void GatherFindsCollidersInRangeOnTheMaskedLayers()
+        {
+            var near = Make("near", new Vector3(0f, 0f, 0f), Quaternion.identity, Vector3.one).AddComponent<BoxCollider>();
+            var far = Make("far", new Vector3(100f, 0f, 0f), Quaternion.identity, Vector3.one).AddComponent<BoxCollider>();
+            var other = Make("other layer", new Vector3(0.5f, 0f, 0f), Quaternion.identity, Vector3.one);
+            other.layer = 5;
+            other.AddComponent<SphereCollider>();
+            var trigger = Make("trigger", Vector3.zero, Quaternion.identity, Vector3.one).AddComponent<SphereCollider>();
+            trigger.isTrigger = true;
+            var found = UnityColliders.Gather(new Bounds(Vector3.zero, new Vector3(4f, 4f, 4f)), 1 << 0);
+            Assert.That(found, Does.Contain(near));
+            Assert.That(found, Has.No.Member(far));
+            Assert.That(found, Has.No.Member(trigger));
+            Assert.That(found.Count, Is.EqualTo(1));
+        }
+
+        [Test]
+        public void TwoWayImpulsesPushTheRigidbody()
+        {
+            var plate = Make("plate", new Vector3(0f, -0.05f, 0f), Quaternion.identity, Vector3.one);
+            var body = plate.AddComponent<Rigidbody>();
+            body.mass = 10f;
+            var box = plate.AddComponent<BoxCollider>();
+            box.size = new Vector3(2f, 0.1f, 2f);
+            var meshes = new List<CollisionMesh>();
+            UnityColliders.TryConvert(box, meshes, out var shape);
+            shape.Velocity = float3.zero;
+            var settings = CollisionSettings.Default;
+            settings.TwoWayCoupling = true;
+            var particle = new Particle { Position = new float3(0f, 0.05f, 0f), Mass = 2f, Radius = 0.05f };
+            using var collisions = new CollisionSolver(new[] { shape }, settings);
+            var s = SolverSettings.Default;
+            s.Gravity = new float3(0f, -10f, 0f);
+            using var sim = new SoftbodySimulation(new VerletParticleSystem(new[] { particle }, null, null), s);
+            sim.AddConstraintSolver(collisions);
+            for (int f = 0; f < 10; f++) sim.Step();
+            UnityColliders.ApplyImpulses(collisions, new Collider[] { box });
+            Assert.That(body.velocity.y, Is.EqualTo(-2f * 10f / 60f / 10f).Within(1e-4f), "the particle's weight for one frame, over the plate's mass");
+        }
+    }
+}
