@@ -71,16 +71,12 @@ public sealed class NsPerStickColumn : IColumn
     }
 }
 
-public sealed class BenchConfig : BenchmarkDotNet.Configs.ManualConfig
+public sealed class BenchConfig : FrameConfig
 {
     public BenchConfig()
     {
-        AddJob(BenchmarkDotNet.Jobs.Job.Default
-            .WithToolchain(BenchmarkDotNet.Toolchains.InProcess.Emit.InProcessEmitToolchain.Instance)
-            .WithWarmupCount(3).WithIterationCount(10));
         AddColumn(new NsPerStickColumn());
         AddColumn(StatisticColumn.Median);
-        WithOptions(BenchmarkDotNet.Configs.ConfigOptions.DisableOptimizationsValidator);
     }
 }
 

@@ -27,7 +27,40 @@ namespace OpenPbd.Cli
                 double all = Measure(system, SolverMode.Colored, JobsUtility.JobWorkerMaximumCount, seconds);
                 Console.WriteLine($"{name,-14} {system.StickCount,8} {seq,12:F2} {one,12:F2} {all,12:F2}");
             }
+            Console.WriteLine();
+            Console.WriteLine("collisions: 8^3 jelly cube resting on a plane, 60 Hz frames of 10 substeps");
+            double baseline = MeasureFrame(null, seconds, out _);
+            double single = 0;
+            foreach (int distant in new[] { 0, 1000 })
+            {
+                double ms = MeasureFrame(BenchProblems.GroundAndDistantSpheres(distant), seconds, out int candidates);
+                if (distant == 0) single = ms;
+                double ns = (ms - baseline) * 1e6 / (candidates * 10.0);
+                Console.WriteLine($"  {distant + 1,5} colliders: {ms,8:F3} ms/frame, contacts {ns,6:F1} ns per candidate per substep" + (distant > 0 ? $", {ms / single:F2}x the one-collider frame" : ""));
+            }
+            Console.WriteLine($"  no collisions: {baseline,8:F3} ms/frame");
             return 0;
+        }
+
+        /// <summary>Median ms per frame of the bench jelly cube with <paramref name="colliders"/> (none: no collision solver).</summary>
+        static double MeasureFrame(Collision.ColliderShape[] colliders, float seconds, out int candidates)
+        {
+            using var sim = new SoftbodySimulation(BenchProblems.Jelly(8), SolverSettings.Default);
+            using var collisions = colliders == null ? null : new Collision.CollisionSolver(colliders, Collision.CollisionSettings.Default);
+            if (collisions != null) sim.AddConstraintSolver(collisions);
+            for (int f = 0; f < 60; f++) sim.Step();
+            var samples = new double[5];
+            var clock = new Stopwatch();
+            for (int s = 0; s < samples.Length; s++)
+            {
+                clock.Restart();
+                int frames = 0;
+                while (clock.Elapsed.TotalSeconds < seconds / samples.Length) { sim.Step(); frames++; }
+                samples[s] = clock.Elapsed.TotalMilliseconds / frames;
+            }
+            Array.Sort(samples);
+            candidates = collisions?.CandidateCount ?? 0;
+            return samples[2];
         }
 
         /// <summary>Median over 5 runs of about <paramref name="seconds"/> / 5 each of one stick sweep per repetition.</summary>

@@ -25,6 +25,34 @@ namespace OpenPbd.Cli
             return new VerletParticleSystem(particles, sticks, new[] { new Pin { Particle = 0, Anchor = particles[0].Position } });
         }
 
+        /// <summary>An n^3 jelly lattice of 0.05 m spacing resting 1 mm above y = 0, with structural and diagonal sticks.</summary>
+        public static VerletParticleSystem Jelly(int n)
+        {
+            var particles = new List<Particle>();
+            var sticks = new List<Stick>();
+            for (int x = 0; x < n; x++)
+                for (int y = 0; y < n; y++)
+                    for (int z = 0; z < n; z++)
+                        particles.Add(new Particle { Position = new float3(0.05f * x, 0.021f + 0.05f * y, 0.05f * z), Mass = 0.05f, Radius = 0.02f });
+            for (int a = 0; a < particles.Count; a++)
+                for (int b = a + 1; b < particles.Count; b++)
+                {
+                    float d = math.distance(particles[a].Position, particles[b].Position);
+                    if (d < 0.05f * 1.8f) sticks.Add(new Stick { A = a, B = b, RestLength = d, Compliance = 1e-5f, Damping = 0.2f, Model = StickModel.Xpbd, Stiffness = 1f });
+                }
+            return new VerletParticleSystem(particles, sticks, null);
+        }
+
+        /// <summary>A ground plane (friction 0.5) and <paramref name="distant"/> spheres far from the bench bodies.</summary>
+        public static Collision.ColliderShape[] GroundAndDistantSpheres(int distant)
+        {
+            var shapes = new Collision.ColliderShape[distant + 1];
+            shapes[0] = Collision.ColliderShape.Plane(float3.zero, new float3(0f, 1f, 0f));
+            shapes[0].StaticFriction = shapes[0].DynamicFriction = 0.5f;
+            for (int c = 1; c <= distant; c++) shapes[c] = Collision.ColliderShape.Sphere(new float3(50f + c, 20f, 0f), 0.5f);
+            return shapes;
+        }
+
         public static VerletParticleSystem Cloth(int g)
         {
             var particles = new List<Particle>();
