@@ -175,6 +175,35 @@ namespace OpenPbd.Editor.Tests.Collision
         }
 
         [Test]
+        public void FrictionCarriesARestingParticleAlongAMovingPlatform()
+        {
+            var platform = ColliderShape.Box(new float3(0f, -0.05f, 0f), new float3(5f, 0.05f, 5f), quaternion.identity);
+            platform.Velocity = new float3(1f, 0f, 0f);
+            platform.StaticFriction = platform.DynamicFriction = 1f;
+            var particle = new Particle { Position = new float3(0f, 0.05f, 0f), Mass = 1f, Radius = 0.05f };
+            using var collisions = new CollisionSolver(new[] { platform }, CollisionSettings.Default);
+            using var sim = CollisionBodies.Simulate(new VerletParticleSystem(new[] { particle }, null, null), collisions, 10, -10f);
+            for (int f = 0; f < 60; f++) sim.Step();
+            Assert.That(sim.Velocity(0).x, Is.EqualTo(1f).Within(0.01f), "static friction: it moves with the platform");
+            Assert.That(sim.System.Positions[0].y, Is.EqualTo(0.05f).Within(1e-3f));
+        }
+
+        [Test]
+        public void SpinningPlatformCarriesAParticleOnACircle()
+        {
+            var turntable = ColliderShape.Box(new float3(0f, -0.05f, 0f), new float3(2f, 0.05f, 2f), quaternion.identity);
+            turntable.AngularVelocity = new float3(0f, 1f, 0f);
+            turntable.StaticFriction = turntable.DynamicFriction = 1.5f;
+            var particle = new Particle { Position = new float3(0.5f, 0.05f, 0f), Mass = 1f, Radius = 0.05f };
+            using var collisions = new CollisionSolver(new[] { turntable }, CollisionSettings.Default);
+            using var sim = CollisionBodies.Simulate(new VerletParticleSystem(new[] { particle }, null, null), collisions, 10, -10f);
+            for (int f = 0; f < 60; f++) sim.Step();
+            var p = sim.System.Positions[0];
+            Assert.That(math.length(p.xz), Is.EqualTo(0.5f).Within(0.01f), "stays at its radius");
+            Assert.That(math.length(sim.Velocity(0)), Is.EqualTo(0.5f).Within(0.02f), "w r");
+        }
+
+        [Test]
         public void DistantCollidersAreLeftOutByTheBroadPhase()
         {
             var colliders = new ColliderShape[1001];
