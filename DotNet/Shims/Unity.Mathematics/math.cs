@@ -39,6 +39,7 @@ namespace Unity.Mathematics
 
         [MethodImpl(MethodImplOptions.AggressiveInlining)] public static float clamp(float x, float a, float b) => max(a, min(b, x));
         [MethodImpl(MethodImplOptions.AggressiveInlining)] public static int clamp(int x, int a, int b) => max(a, min(b, x));
+        [MethodImpl(MethodImplOptions.AggressiveInlining)] public static int3 clamp(int3 x, int3 a, int3 b) => max(a, min(b, x));
         [MethodImpl(MethodImplOptions.AggressiveInlining)] public static float3 clamp(float3 x, float3 a, float3 b) => max(a, min(b, x));
         [MethodImpl(MethodImplOptions.AggressiveInlining)] public static float saturate(float x) => clamp(x, 0.0f, 1.0f);
         [MethodImpl(MethodImplOptions.AggressiveInlining)] public static float3 saturate(float3 x) => clamp(x, new float3(0.0f), new float3(1.0f));
@@ -70,6 +71,8 @@ namespace Unity.Mathematics
         [MethodImpl(MethodImplOptions.AggressiveInlining)] public static float ceil(float x) => MathF.Ceiling(x);
         [MethodImpl(MethodImplOptions.AggressiveInlining)] public static float round(float x) => MathF.Round(x);
         [MethodImpl(MethodImplOptions.AggressiveInlining)] public static float3 floor(float3 x) => new float3(floor(x.x), floor(x.y), floor(x.z));
+        [MethodImpl(MethodImplOptions.AggressiveInlining)] public static float3 ceil(float3 x) => new float3(ceil(x.x), ceil(x.y), ceil(x.z));
+        [MethodImpl(MethodImplOptions.AggressiveInlining)] public static float3 round(float3 x) => new float3(round(x.x), round(x.y), round(x.z));
         [MethodImpl(MethodImplOptions.AggressiveInlining)] public static float radians(float x) => x * TORADIANS;
         [MethodImpl(MethodImplOptions.AggressiveInlining)] public static float degrees(float x) => x * TODEGREES;
 
