@@ -48,29 +48,41 @@ namespace OpenPbd.Skinning
             int maxRing = math.cmax(m_Size);
             for (int ring = 0; ring <= maxRing; ring++)
             {
-                for (int x = home.x - ring; x <= home.x + ring; x++)
-                    for (int y = home.y - ring; y <= home.y + ring; y++)
-                        for (int z = home.z - ring; z <= home.z + ring; z++)
+                int3 lo = math.max(home - ring, int3.zero), hi = math.min(home + ring, m_Size - 1);
+                for (int x = lo.x; x <= hi.x; x++)
+                    for (int y = lo.y; y <= hi.y; y++)
+                    {
+                        // Inside the ring's cube only its two z faces are new; on its x or y faces every z is.
+                        bool side = math.abs(x - home.x) == ring || math.abs(y - home.y) == ring;
+                        if (side)
+                            for (int z = lo.z; z <= hi.z; z++) Visit(new int3(x, y, z), p, want, ref count, nearest, distances);
+                        else
                         {
-                            if (math.max(math.abs(x - home.x), math.max(math.abs(y - home.y), math.abs(z - home.z))) != ring) continue;
-                            if (x < 0 || y < 0 || z < 0 || x >= m_Size.x || y >= m_Size.y || z >= m_Size.z) continue;
-                            int c = CellIndex(new int3(x, y, z));
-                            for (int e = m_Start[c]; e < m_Start[c + 1]; e++)
-                            {
-                                int i = m_Entries[e];
-                                float d = math.distance(p, m_Points[i]);
-                                if (count < want) count++;
-                                else if (d >= distances[count - 1]) continue;
-                                int slot = count - 1;
-                                while (slot > 0 && distances[slot - 1] > d) { distances[slot] = distances[slot - 1]; nearest[slot] = nearest[slot - 1]; slot--; }
-                                distances[slot] = d;
-                                nearest[slot] = i;
-                            }
+                            if (home.z - ring >= 0) Visit(new int3(x, y, home.z - ring), p, want, ref count, nearest, distances);
+                            if (ring > 0 && home.z + ring < m_Size.z) Visit(new int3(x, y, home.z + ring), p, want, ref count, nearest, distances);
                         }
+                    }
                 // Points beyond this ring are at least ring * cell away (minus the query's offset inside its cell).
                 if (count == want && distances[count - 1] <= ring * m_Cell) break;
             }
             return count;
+        }
+
+        /// <summary>Inserts the points of one cell into the sorted nearest list.</summary>
+        void Visit(int3 cell, float3 p, int want, ref int count, int[] nearest, float[] distances)
+        {
+            int c = CellIndex(cell);
+            for (int e = m_Start[c]; e < m_Start[c + 1]; e++)
+            {
+                int i = m_Entries[e];
+                float d = math.distance(p, m_Points[i]);
+                if (count < want) count++;
+                else if (d >= distances[count - 1]) continue;
+                int slot = count - 1;
+                while (slot > 0 && distances[slot - 1] > d) { distances[slot] = distances[slot - 1]; nearest[slot] = nearest[slot - 1]; slot--; }
+                distances[slot] = d;
+                nearest[slot] = i;
+            }
         }
     }
 }
