@@ -4,7 +4,7 @@ using NUnit.Framework;
 /// <summary>
 /// Harness-only: before the package tests run, shows the Resources shim the host project's Assets/Resources folder,
 /// as Unity collects Resources folders from the project (and, in Editor test assemblies, registers the package's
-/// ScriptedImporters, as the AssetDatabase runs them).
+/// ScriptedImporters, as the AssetDatabase runs them, and runs its [InitializeOnLoad] classes, as a domain reload does).
 /// </summary>
 [SetUpFixture]
 public sealed class HarnessResources
@@ -26,6 +26,7 @@ public sealed class HarnessResources
         }
 #if OPENPBD_HARNESS_EDITOR
         UnityEditor.Harness.ImporterRegistry.RegisterImporters(typeof(OpenPbd.Editor.JBeam.JBeamImporter).Assembly);
+        UnityEditor.Harness.EditorDomain.InitializeOnLoad(typeof(OpenPbd.Editor.JBeam.JBeamImporter).Assembly);
 #endif
     }
 }

@@ -24,7 +24,20 @@ namespace UnityEngine
         public T AddComponent<T>() where T : Component, new()
         {
             if (typeof(T) == typeof(Transform)) throw new InvalidOperationException("A GameObject already has a Transform");
+            AddRequiredComponents(typeof(T));
             return AddComponentInternal(new T());
+        }
+
+        /// <summary>As Unity does for [RequireComponent]: adds each required component the GameObject lacks.</summary>
+        void AddRequiredComponents(Type type)
+        {
+            foreach (RequireComponent require in type.GetCustomAttributes(typeof(RequireComponent), true))
+                foreach (var required in new[] { require.m_Type0, require.m_Type1, require.m_Type2 })
+                {
+                    if (required == null || required == typeof(Transform) || m_Components.Exists(c => required.IsInstanceOfType(c) && !c.m_Destroyed)) continue;
+                    AddRequiredComponents(required);
+                    AddComponentInternal((Component)Activator.CreateInstance(required));
+                }
         }
 
         T AddComponentInternal<T>(T component) where T : Component
@@ -44,7 +57,12 @@ namespace UnityEngine
         internal override void OnDestroyInternal()
         {
             base.OnDestroyInternal();
-            foreach (var c in m_Components) c.m_Destroyed = true;
+            foreach (var c in m_Components)
+            {
+                if (c.m_Destroyed) continue;
+                c.m_Destroyed = true;
+                if (c is MonoBehaviour behaviour) behaviour.SendOnDestroy();
+            }
             foreach (var child in transform.DetachedChildren()) DestroyImmediate(child.gameObject);
         }
     }

@@ -21,6 +21,17 @@ namespace UnityEngine
 
         internal virtual void OnDestroyInternal() => m_Destroyed = true;
 
+        /// <summary>A copy named as Unity names it ("name(Clone)"); the shim copies the objects the package instantiates (Mesh).</summary>
+        public static T Instantiate<T>(T original) where T : Object
+        {
+            if (original == null) throw new ArgumentException("The Object you want to instantiate is null.");
+            var copy = (T)original.CloneInternal();
+            copy.name = original.name + "(Clone)";
+            return copy;
+        }
+
+        internal virtual Object CloneInternal() => throw new NotSupportedException($"shim: Instantiate of {GetType().Name} is not implemented");
+
         public static implicit operator bool(Object exists) => !(exists is null) && !exists.m_Destroyed;
 
         public static bool operator ==(Object x, Object y)

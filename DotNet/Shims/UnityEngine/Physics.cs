@@ -140,13 +140,6 @@ namespace UnityEngine
         }
     }
 
-    /// <summary>Shim of UnityEngine.Mesh: vertices and a triangle index list.</summary>
-    public class Mesh : Object
-    {
-        public Vector3[] vertices { get; set; } = new Vector3[0];
-        public int[] triangles { get; set; } = new int[0];
-    }
-
     /// <summary>
     /// Shim of UnityEngine.Rigidbody: mass, velocities, and impulses that change them (AddForceAtPosition in Impulse or
     /// VelocityChange mode, with the torque about the center of mass for a solid sphere's inertia of the same mass).

@@ -1,0 +1,134 @@
+using System;
+using OpenPbd.Dynamics;
+using OpenPbd.Skinning;
+using Unity.Mathematics;
+using UnityEngine;
+
+namespace OpenPbd.UnityScene
+{
+    /// <summary>
+    /// Moves a detailed mesh with a particle graph through a SkinnedMeshRenderer (the thesis' Skin): one handle Transform
+    /// (bone) per particle, each vertex bound to its nearest particles (<see cref="SkinWeights"/>), bind poses
+    /// handle.worldToLocalMatrix * renderer.localToWorldMatrix, and every frame (in LateUpdate, after the simulation, however
+    /// many substeps it ran) each handle set to its particle's position and the rotation of its neighbourhood
+    /// (<see cref="SkinHandles"/>). The particles are in world space; the handles live under their own root object.
+    /// </summary>
+    [RequireComponent(typeof(SkinnedMeshRenderer))]
+    [DisallowMultipleComponent]
+    [AddComponentMenu("OpenPBD/Skin")]
+    public sealed class Skin : MonoBehaviour
+    {
+        [Tooltip("The detailed mesh, in this object's local space; it is copied, never modified.")]
+        public Mesh mesh;
+
+        [Tooltip("Particles (bones) per vertex, at most 4.")]
+        [Range(1, 4)]
+        public int influences = SkinWeights.MaxInfluences;
+
+        /// <summary>Raised while binding with the progress 0..1 (1 when done, also after a failure): the editor shows a progress bar.</summary>
+        public static event Action<Skin, float> BindingProgress;
+
+        VerletParticleSystem m_Particles;
+        SkinHandles m_Handles;
+        Transform[] m_Bones;
+        GameObject m_HandleRoot;
+
+        /// <summary>Whether <see cref="Bind"/> has run (and the particles are still alive).</summary>
+        public bool IsBound => m_Handles != null;
+
+        /// <summary>The handles: rest positions, current rotations and translations.</summary>
+        public SkinHandles Handles => m_Handles;
+
+        /// <summary>
+        /// Binds <see cref="mesh"/> to <paramref name="particles"/> in their current state (the rest state) and sets up the
+        /// SkinnedMeshRenderer: a copy of the mesh with bone weights and bind poses, and one handle per particle.
+        /// </summary>
+        public void Bind(VerletParticleSystem particles)
+        {
+            if (particles == null) throw new ArgumentNullException(nameof(particles));
+            if (mesh == null) throw new InvalidOperationException($"Skin '{name}' has no mesh to bind");
+            Release();
+            try
+            {
+                BindingProgress?.Invoke(this, 0f);
+                m_Particles = particles;
+                m_Handles = SkinHandles.FromSystem(particles);
+                var renderer = GetComponent<SkinnedMeshRenderer>();
+                Matrix4x4 toWorld = transform.localToWorldMatrix;
+                Vector3[] local = mesh.vertices;
+                var world = new float3[local.Length];
+                for (int v = 0; v < local.Length; v++) world[v] = ToFloat3(toWorld.MultiplyPoint3x4(local[v]));
+                SkinInfluence[] bound = SkinWeights.Bind(world, m_Handles.RestPositions.ToArray(), influences,
+                    p => BindingProgress?.Invoke(this, math.min(p, 0.99f)));
+
+                m_HandleRoot = new GameObject($"{name} Skin Handles");
+                m_Bones = new Transform[m_Handles.Count];
+                var bindposes = new Matrix4x4[m_Bones.Length];
+                for (int j = 0; j < m_Bones.Length; j++)
+                {
+                    var bone = new GameObject($"Handle {j}").transform;
+                    bone.SetParent(m_HandleRoot.transform, false);
+                    bone.SetPositionAndRotation(ToVector3(m_Handles.RestPositions[j]), Quaternion.identity);
+                    m_Bones[j] = bone;
+                    bindposes[j] = bone.worldToLocalMatrix * toWorld;
+                }
+                var weights = new BoneWeight[bound.Length];
+                for (int v = 0; v < bound.Length; v++) weights[v] = ToBoneWeight(bound[v]);
+                Mesh skinned = Instantiate(mesh);
+                skinned.boneWeights = weights;
+                skinned.bindposes = bindposes;
+                renderer.sharedMesh = skinned;
+                renderer.bones = m_Bones;
+                renderer.rootBone = m_HandleRoot.transform;
+            }
+            catch
+            {
+                Release();
+                throw;
+            }
+            finally
+            {
+                BindingProgress?.Invoke(this, 1f);
+            }
+        }
+
+        /// <summary>Sets every handle from the particles' current positions (called in LateUpdate once bound).</summary>
+        public void UpdateHandles()
+        {
+            if (!IsBound) throw new InvalidOperationException($"Skin '{name}' is not bound: call Bind first");
+            m_Handles.Update(m_Particles.Positions);
+            for (int j = 0; j < m_Bones.Length; j++)
+            {
+                quaternion q = m_Handles.Rotations[j];
+                m_Bones[j].SetPositionAndRotation(ToVector3(m_Handles.Translations[j]), new Quaternion(q.value.x, q.value.y, q.value.z, q.value.w));
+            }
+        }
+
+        void LateUpdate()
+        {
+            if (IsBound && m_Particles.Positions.IsCreated) UpdateHandles();
+        }
+
+        void OnDestroy() => Release();
+
+        void Release()
+        {
+            m_Handles?.Dispose();
+            m_Handles = null;
+            m_Particles = null;
+            m_Bones = null;
+            if (m_HandleRoot != null) DestroyImmediate(m_HandleRoot);
+            m_HandleRoot = null;
+        }
+
+        /// <summary>Unity's BoneWeight of one influence (weights already sorted, largest first).</summary>
+        public static BoneWeight ToBoneWeight(SkinInfluence s) => new BoneWeight
+        {
+            boneIndex0 = s.Handles.x, boneIndex1 = s.Handles.y, boneIndex2 = s.Handles.z, boneIndex3 = s.Handles.w,
+            weight0 = s.Weights.x, weight1 = s.Weights.y, weight2 = s.Weights.z, weight3 = s.Weights.w,
+        };
+
+        static float3 ToFloat3(Vector3 v) => new float3(v.x, v.y, v.z);
+        static Vector3 ToVector3(float3 v) => new Vector3(v.x, v.y, v.z);
+    }
+}
