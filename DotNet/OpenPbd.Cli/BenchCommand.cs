@@ -9,7 +9,7 @@ namespace OpenPbd.Cli
 {
     /// <summary>
     /// openpbd bench: ns per stick projection on the C reference's problems, sequential (natural order) and in colour
-    /// batches on one thread and on all threads. Quick medians; DotNet/OpenPbd.Benchmarks measures the same with BenchmarkDotNet.
+    /// batches on one thread and on all threads; collision frames; skinning (<see cref="SkinBench"/>). Quick medians; DotNet/OpenPbd.Benchmarks measures the same with BenchmarkDotNet.
     /// </summary>
     static class BenchCommand
     {
@@ -39,6 +39,8 @@ namespace OpenPbd.Cli
                 Console.WriteLine($"  {distant + 1,5} colliders: {ms,8:F3} ms/frame, contacts {ns,6:F1} ns per candidate per substep" + (distant > 0 ? $", {ms / single:F2}x the one-collider frame" : ""));
             }
             Console.WriteLine($"  no collisions: {baseline,8:F3} ms/frame");
+            Console.WriteLine();
+            SkinBench.Run(seconds);
             return 0;
         }
 

@@ -32,7 +32,7 @@ namespace OpenPbd.Skinning
         public const float MaxStep = 1f;
 
         /// <summary>The longest definite Newton step taken without checking that it increases tr(R^T A).</summary>
-        public const float TrustedStep = 0.05f;
+        public const float TrustedStep = 0.25f;
 
         /// <summary>|g| below this times (|t| + 1) ends <see cref="Extract"/>: 4 float32 epsilons.</summary>
         public const float GradientResolution = 4.8e-7f;
