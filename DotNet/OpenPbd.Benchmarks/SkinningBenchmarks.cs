@@ -39,7 +39,7 @@ public class SkinningBenchmarks
         m_Positions.Dispose();
     }
 
-    [Benchmark] public SkinInfluence[] Bind() => SkinWeights.Bind(m_Vertices, m_Rest);
+    [Benchmark] public SkinInfluence[] Bind() => SkinBinding.Bind(m_Vertices, m_Rest);
 
     [Benchmark] public void Pose() => SkinBenchProblem.Pose(m_Handles.RestPositions, m_Positions, m_Frame++);
 

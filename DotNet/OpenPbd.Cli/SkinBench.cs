@@ -18,7 +18,7 @@ namespace OpenPbd.Cli
             var rest = lattice.Particles.ConvertAll(p => p.Position);
             using var handles = new SkinHandles(rest, lattice.Sticks);
             Console.WriteLine($"skinning: {vertices.Length} vertices on {handles.Count} particles ({lattice.Sticks.Count} sticks)");
-            double bindMs = SkinBenchProblem.MedianMs(() => SkinWeights.Bind(vertices, rest), seconds);
+            double bindMs = SkinBenchProblem.MedianMs(() => SkinBinding.Bind(vertices, rest), seconds);
             Console.WriteLine($"  bind (KNN, K = 4):  {bindMs,9:F1} ms");
             using var mesh = new SkinnedMesh(vertices, normals, handles);
             using var positions = new NativeArray<float3>(handles.Count, Allocator.Persistent);

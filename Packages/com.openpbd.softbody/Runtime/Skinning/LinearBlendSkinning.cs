@@ -22,7 +22,7 @@ namespace OpenPbd.Skinning
         {
             vertex = float3.zero;
             normal = float3.zero;
-            for (int k = 0; k < SkinWeights.MaxInfluences; k++)
+            for (int k = 0; k < SkinBinding.MaxInfluences; k++)
             {
                 float w = influence.Weights[k];
                 if (w == 0f) continue;

@@ -8,7 +8,7 @@ namespace OpenPbd.Skinning
 {
     /// <summary>
     /// A mesh bound to skin handles and skinned on the CPU (for the CLI, tests and platforms without GPU skinning): the
-    /// rest vertices and normals, each vertex's <see cref="SkinInfluence"/> (<see cref="SkinWeights.Bind"/>), and the
+    /// rest vertices and normals, each vertex's <see cref="SkinInfluence"/> (<see cref="SkinBinding.Bind"/>), and the
     /// skinned vertices and normals of the last <see cref="Skin"/>.
     /// </summary>
     public sealed class SkinnedMesh : IDisposable
@@ -25,14 +25,14 @@ namespace OpenPbd.Skinning
         /// Binds <paramref name="vertices"/> (and their <paramref name="normals"/>, same count) to the handles' rest
         /// positions with up to <paramref name="influences"/> handles per vertex; <paramref name="progress"/> receives 0..1.
         /// </summary>
-        public SkinnedMesh(IReadOnlyList<float3> vertices, IReadOnlyList<float3> normals, SkinHandles handles, int influences = SkinWeights.MaxInfluences, Action<float> progress = null)
+        public SkinnedMesh(IReadOnlyList<float3> vertices, IReadOnlyList<float3> normals, SkinHandles handles, int influences = SkinBinding.MaxInfluences, Action<float> progress = null)
         {
             if (vertices == null) throw new ArgumentNullException(nameof(vertices));
             if (normals == null) throw new ArgumentNullException(nameof(normals));
             if (handles == null) throw new ArgumentNullException(nameof(handles));
             if (normals.Count != vertices.Count) throw new ArgumentException($"normals has {normals.Count} entries, vertices {vertices.Count}", nameof(normals));
             for (int i = 0; i < normals.Count; i++) Check.Finite(normals[i], $"normals[{i}]");
-            SkinInfluence[] bound = SkinWeights.Bind(vertices, handles.RestPositions.ToArray(), influences, progress);
+            SkinInfluence[] bound = SkinBinding.Bind(vertices, handles.RestPositions.ToArray(), influences, progress);
             int n = vertices.Count;
             RestVertices = new NativeArray<float3>(n, Allocator.Persistent);
             RestNormals = new NativeArray<float3>(n, Allocator.Persistent);

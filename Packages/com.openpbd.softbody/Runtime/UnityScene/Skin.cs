@@ -8,7 +8,7 @@ namespace OpenPbd.UnityScene
 {
     /// <summary>
     /// Moves a detailed mesh with a particle graph through a SkinnedMeshRenderer (the thesis' Skin): one handle Transform
-    /// (bone) per particle, each vertex bound to its nearest particles (<see cref="SkinWeights"/>), bind poses
+    /// (bone) per particle, each vertex bound to its nearest particles (<see cref="SkinBinding"/>), bind poses
     /// handle.worldToLocalMatrix * renderer.localToWorldMatrix, and every frame (in LateUpdate, after the simulation, however
     /// many substeps it ran) each handle set to its particle's position and the rotation of its neighbourhood
     /// (<see cref="SkinHandles"/>). The particles are in world space; the handles live under their own root object.
@@ -23,7 +23,7 @@ namespace OpenPbd.UnityScene
 
         [Tooltip("Particles (bones) per vertex, at most 4.")]
         [Range(1, 4)]
-        public int influences = SkinWeights.MaxInfluences;
+        public int influences = SkinBinding.MaxInfluences;
 
         /// <summary>Raised while binding with the progress 0..1 (1 when done, also after a failure): the editor shows a progress bar.</summary>
         public static event Action<Skin, float> BindingProgress;
@@ -58,7 +58,7 @@ namespace OpenPbd.UnityScene
                 Vector3[] local = mesh.vertices;
                 var world = new float3[local.Length];
                 for (int v = 0; v < local.Length; v++) world[v] = ToFloat3(toWorld.MultiplyPoint3x4(local[v]));
-                SkinInfluence[] bound = SkinWeights.Bind(world, m_Handles.RestPositions.ToArray(), influences,
+                SkinInfluence[] bound = SkinBinding.Bind(world, m_Handles.RestPositions.ToArray(), influences,
                     p => BindingProgress?.Invoke(this, math.min(p, 0.99f)));
 
                 m_HandleRoot = new GameObject($"{name} Skin Handles");

@@ -11,7 +11,7 @@ namespace OpenPbd.Skinning
     /// Inverse-square falloff makes a vertex on a particle follow it (weight ~1); subtracting the (K+1)-th neighbour's term
     /// brings the last weight to 0 where the neighbour set changes, so weights vary continuously over the mesh.
     /// </summary>
-    public static class SkinWeights
+    public static class SkinBinding
     {
         public const int MaxInfluences = 4;
 

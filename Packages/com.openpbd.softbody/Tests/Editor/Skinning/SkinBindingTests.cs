@@ -7,7 +7,7 @@ using Unity.Mathematics;
 namespace OpenPbd.Editor.Tests.Skinning
 {
     /// <summary>KNN skin weights: the true nearest particles (against brute force), and weights that are a partition of unity.</summary>
-    public class SkinWeightsTests
+    public class SkinBindingTests
     {
         static List<float3> RandomPoints(Random random, int n, float3 size)
         {
@@ -25,7 +25,7 @@ namespace OpenPbd.Editor.Tests.Skinning
             var particles = RandomPoints(random, 500, new float3(10f, 0.1f, 3f));
             var vertices = RandomPoints(random, 3000, new float3(14f, 2f, 5f));
             for (int i = 0; i < vertices.Count; i++) vertices[i] -= new float3(2f, 1f, 1f);
-            SkinInfluence[] influences = SkinWeights.Bind(vertices, particles);
+            SkinInfluence[] influences = SkinBinding.Bind(vertices, particles);
             for (int v = 0; v < vertices.Count; v++)
             {
                 SkinInfluence s = influences[v];
@@ -47,7 +47,7 @@ namespace OpenPbd.Editor.Tests.Skinning
             var random = new Random(12);
             var particles = RandomPoints(random, 200, new float3(1f));
             var vertices = new List<float3> { particles[17], particles[150] };
-            SkinInfluence[] influences = SkinWeights.Bind(vertices, particles);
+            SkinInfluence[] influences = SkinBinding.Bind(vertices, particles);
             Assert.That(influences[0].Handles.x, Is.EqualTo(17));
             Assert.That(influences[0].Weights.x, Is.GreaterThan(0.9999f));
             Assert.That(influences[1].Handles.x, Is.EqualTo(150));
@@ -60,7 +60,7 @@ namespace OpenPbd.Editor.Tests.Skinning
             // Particles on a line at 0, 1, 2, 3, 4; with k = 1 a vertex at 0.5 + d weighs 1/d0^2 - 1/d1^2 > 0 for its nearest.
             var particles = new List<float3>();
             for (int i = 0; i < 5; i++) particles.Add(new float3(i, 0f, 0f));
-            SkinInfluence[] two = SkinWeights.Bind(new List<float3> { new float3(1.25f, 0f, 0f) }, particles, 2);
+            SkinInfluence[] two = SkinBinding.Bind(new List<float3> { new float3(1.25f, 0f, 0f) }, particles, 2);
             // d = 0.25, 0.75 and the cutoff at d_3 = 1.25: w = 16 - 0.64, 1.778 - 0.64.
             float w0 = 16f - 0.64f, w1 = 1f / 0.5625f - 0.64f;
             Assert.That(two[0].Handles.xy, Is.EqualTo(new int2(1, 2)));
@@ -73,7 +73,7 @@ namespace OpenPbd.Editor.Tests.Skinning
         public void FewerParticlesThanInfluencesUsesAll()
         {
             var particles = new List<float3> { new float3(0f), new float3(1f, 0f, 0f) };
-            SkinInfluence[] s = SkinWeights.Bind(new List<float3> { new float3(0.25f, 0f, 0f) }, particles);
+            SkinInfluence[] s = SkinBinding.Bind(new List<float3> { new float3(0.25f, 0f, 0f) }, particles);
             Assert.That(s[0].Weights.x, Is.EqualTo(16f / (16f + 1f / 0.5625f)).Within(1e-5f), "pure inverse square without a cutoff");
             Assert.That(s[0].Weights.zw, Is.EqualTo(float2.zero));
         }
@@ -82,10 +82,10 @@ namespace OpenPbd.Editor.Tests.Skinning
         public void BadInputNamesTheOffendingValue()
         {
             var particles = new List<float3> { new float3(0f) };
-            Assert.That(() => SkinWeights.Bind(new List<float3> { new float3(float.NaN) }, particles), Throws.ArgumentException.With.Message.Contains("vertices[0]"));
-            Assert.That(() => SkinWeights.Bind(new List<float3>(), new List<float3>()), Throws.ArgumentException.With.Message.Contains("particle"));
-            Assert.That(() => SkinWeights.Bind(new List<float3>(), particles, 5), Throws.ArgumentException.With.Message.Contains("got 5"));
-            Assert.That(() => SkinWeights.Bind(new List<float3>(), new List<float3> { new float3(float.PositiveInfinity, 0f, 0f) }), Throws.ArgumentException.With.Message.Contains("particles[0]"));
+            Assert.That(() => SkinBinding.Bind(new List<float3> { new float3(float.NaN) }, particles), Throws.ArgumentException.With.Message.Contains("vertices[0]"));
+            Assert.That(() => SkinBinding.Bind(new List<float3>(), new List<float3>()), Throws.ArgumentException.With.Message.Contains("particle"));
+            Assert.That(() => SkinBinding.Bind(new List<float3>(), particles, 5), Throws.ArgumentException.With.Message.Contains("got 5"));
+            Assert.That(() => SkinBinding.Bind(new List<float3>(), new List<float3> { new float3(float.PositiveInfinity, 0f, 0f) }), Throws.ArgumentException.With.Message.Contains("particles[0]"));
         }
     }
 }
