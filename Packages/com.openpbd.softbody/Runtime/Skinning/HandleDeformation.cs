@@ -38,10 +38,10 @@ namespace OpenPbd.Skinning
 
         /// <summary>Updates handle i: its rotation (warm-started from its last one) and its translation x_i.</summary>
         [MethodImpl(MethodImplOptions.AggressiveInlining)]
-        public static int Update(int i, [ReadOnly] NativeArray<float3> positions, [ReadOnly] NativeArray<HandleNeighbour> neighbours, int start, int end, ref quaternion rotation, out float3 translation)
+        public static void Update(int i, [ReadOnly] NativeArray<float3> positions, [ReadOnly] NativeArray<HandleNeighbour> neighbours, int start, int end, ref quaternion rotation, out float3 translation)
         {
             translation = positions[i];
-            return RotationExtraction.Extract(Matrix(i, positions, neighbours, start, end), ref rotation);
+            RotationExtraction.Extract(Matrix(i, positions, neighbours, start, end), ref rotation);
         }
 
         /// <summary>Which <see cref="HandleFrame"/> the rest offsets of one handle's neighbours give.</summary>

@@ -50,7 +50,7 @@ namespace OpenPbd.Skinning
             int i = 0;
             for (; i < maxIterations; i++)
             {
-                float3 omega = Step(a, new float3x3(q), q, out bool converged);
+                float3 omega = Step(a, q, out bool converged);
                 if (converged) break;
                 float angle = math.length(omega);
                 if (!(angle > tolerance) || !math.isfinite(angle)) break;
@@ -92,8 +92,9 @@ namespace OpenPbd.Skinning
         /// paper's step g / (|t| + eps); all are clamped to MaxStep. Sets <paramref name="converged"/> at a maximum whose
         /// gradient is at float resolution (where H is near singular the step may never fall below the tolerance).
         /// </summary>
-        public static float3 Step(float3x3 a, float3x3 r, quaternion q, out bool converged)
+        public static float3 Step(float3x3 a, quaternion q, out bool converged)
         {
+            var r = new float3x3(q);
             float t = Trace(r, a);
             float3 g = Gradient(r, a);
             float gl = math.length(g);
