@@ -32,6 +32,7 @@ namespace OpenPbd.UnityScene
         SkinHandles m_Handles;
         Transform[] m_Bones;
         GameObject m_HandleRoot;
+        Mesh m_SkinnedMesh;
 
         /// <summary>Whether <see cref="Bind"/> has run (and the particles are still alive).</summary>
         public bool IsBound => m_Handles != null;
@@ -74,10 +75,10 @@ namespace OpenPbd.UnityScene
                 }
                 var weights = new BoneWeight[bound.Length];
                 for (int v = 0; v < bound.Length; v++) weights[v] = ToBoneWeight(bound[v]);
-                Mesh skinned = Instantiate(mesh);
-                skinned.boneWeights = weights;
-                skinned.bindposes = bindposes;
-                renderer.sharedMesh = skinned;
+                m_SkinnedMesh = Instantiate(mesh);
+                m_SkinnedMesh.boneWeights = weights;
+                m_SkinnedMesh.bindposes = bindposes;
+                renderer.sharedMesh = m_SkinnedMesh;
                 renderer.bones = m_Bones;
                 renderer.rootBone = m_HandleRoot.transform;
             }
@@ -119,6 +120,13 @@ namespace OpenPbd.UnityScene
             m_Bones = null;
             if (m_HandleRoot != null) DestroyImmediate(m_HandleRoot);
             m_HandleRoot = null;
+            if (m_SkinnedMesh != null)
+            {
+                var renderer = GetComponent<SkinnedMeshRenderer>();
+                if (renderer != null && renderer.sharedMesh == m_SkinnedMesh) renderer.sharedMesh = null;
+                DestroyImmediate(m_SkinnedMesh);
+            }
+            m_SkinnedMesh = null;
         }
 
         /// <summary>Unity's BoneWeight of one influence (weights already sorted, largest first).</summary>
