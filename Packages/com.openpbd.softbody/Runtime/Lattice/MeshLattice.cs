@@ -42,8 +42,8 @@ namespace OpenPbd.Lattice
             float volume = math.abs(Volume(mesh));
             if (!(volume > 0f)) throw new ArgumentException("the mesh encloses no volume", nameof(triangles));
 
-            float3 min = float.PositiveInfinity, max = float.NegativeInfinity;
-            foreach (float3 v in mesh.Vertices) { min = math.min(min, v); max = math.max(max, v); }
+            BvhNode root = mesh.Nodes[0]; // the bounds of every triangle
+            float3 min = root.Min, max = root.Max;
             float s = settings.Spacing;
             float3 cellsF = math.max(math.ceil((max - min) / s - 1e-4f), 1f);
             if (cellsF.x * cellsF.y * cellsF.z > MaxCells)
