@@ -20,7 +20,7 @@ public class StickProjectionBenchmarks
 
     VerletParticleSystem m_System = null!;
     readonly StickSolver m_Solver = new();
-    readonly SubstepContext m_Context = new() { H = BenchProblems.H, InvH = 1f / BenchProblems.H, HPrevious = BenchProblems.H, Iterations = 1 };
+    SubstepContext m_Context = new() { H = BenchProblems.H, InvH = 1f / BenchProblems.H, HPrevious = BenchProblems.H, Iterations = 1 };
 
     public static int Sticks(string problem) => problem switch { "chain 1000" => 999, "cloth 64x64" => 8064, _ => 523264 };
 
@@ -38,12 +38,13 @@ public class StickProjectionBenchmarks
         JobsUtility.JobWorkerCount = workers;
         m_System = Problem == "chain 1000" ? BenchProblems.Chain() : BenchProblems.Cloth(Problem == "cloth 64x64" ? 64 : 512);
         m_System.OrderSticks(mode);
+        m_Context.Mode = mode;
     }
 
     [GlobalCleanup]
     public void Cleanup() => m_System.Dispose();
 
-    [Benchmark] public void Sequential() => m_Solver.Run(m_System, m_Context);
+    [Benchmark] public void Sequential() => m_Solver.Schedule(m_System, m_Context, default).Complete();
     [Benchmark] public void ColoredOneThread() => m_Solver.Schedule(m_System, m_Context, default).Complete();
     [Benchmark] public void ColoredAllThreads() => m_Solver.Schedule(m_System, m_Context, default).Complete();
 }

@@ -13,7 +13,8 @@ namespace OpenPbd.Cli
     /// in colour batches (the lane kernel) on one thread and on all threads, with the scalar kernel on the same batches as
     /// reference; collision frames; skinning (<see cref="SkinBench"/>). Quick medians; DotNet/OpenPbd.Benchmarks measures the
     /// same with BenchmarkDotNet. <c>--part scaling [--plot file.png]</c> measures cloths from 1k to 1M sticks and plots ns per
-    /// stick against size; <c>--part crossover</c> measures one job per sweep against a job per batch by size.
+    /// stick against size; <c>--part crossover</c> measures one job per sweep against a job per batch by size; <c>--part world</c>
+    /// measures many bodies stepped together, alone, and mostly asleep (<see cref="WorldBench"/>).
     /// </summary>
     static class BenchCommand
     {
@@ -22,11 +23,12 @@ namespace OpenPbd.Cli
             var o = new Options(args, "seconds", "part", "plot");
             float seconds = o.PositiveFloat("seconds") ?? 0.5f;
             string part = o.String("part") ?? "all";
-            if (part != "all" && part != "sticks" && part != "scaling" && part != "crossover")
-                throw new UsageException($"--part must be all, sticks, scaling or crossover, got '{part}'");
+            if (part != "all" && part != "sticks" && part != "scaling" && part != "crossover" && part != "world")
+                throw new UsageException($"--part must be all, sticks, scaling, crossover or world, got '{part}'");
             if (o.String("plot") != null && part != "scaling") throw new UsageException("--plot goes with --part scaling");
             if (part == "scaling") { Scaling(seconds, o.String("plot")); return 0; }
             if (part == "crossover") { Crossover(seconds); return 0; }
+            if (part == "world") { WorldBench.Run(seconds); return 0; }
             Console.WriteLine($"{"problem",-14} {"sticks",8} {"sequential",12} {"colored x1",12} {"colored all",12} {"scalar x1",12}  ns per stick projection (median of 5)");
             foreach (var (name, make) in new (string, Func<VerletParticleSystem>)[]
                      { ("chain 1000", () => BenchProblems.Chain()), ("cloth 64x64", () => BenchProblems.Cloth(64)), ("cloth 512x512", () => BenchProblems.Cloth(512)) })
@@ -53,6 +55,8 @@ namespace OpenPbd.Cli
             Console.WriteLine($"  no collisions: {baseline,8:F3} ms/frame");
             Console.WriteLine();
             SkinBench.Run(seconds);
+            Console.WriteLine();
+            WorldBench.Run(seconds);
             return 0;
         }
 
@@ -134,10 +138,10 @@ namespace OpenPbd.Cli
             {
                 system.OrderSticks(mode);
                 var solver = new StickSolver { Scheduling = scheduling };
-                var context = new SubstepContext { H = BenchProblems.H, InvH = 1f / BenchProblems.H, HPrevious = BenchProblems.H, Iterations = 1 };
+                var context = new SubstepContext { H = BenchProblems.H, InvH = 1f / BenchProblems.H, HPrevious = BenchProblems.H, Iterations = 1, Mode = mode };
                 void Sweep()
                 {
-                    if (mode == SolverMode.Sequential) solver.Run(system, context);
+                    if (mode == SolverMode.Sequential) solver.Schedule(system, context, default).Complete();
                     else if (kernel == Kernel.ScalarReference) ScalarBatches(system, context);
                     else solver.Schedule(system, context, default).Complete();
                 }

@@ -212,7 +212,6 @@ namespace OpenPbd.Collision
             TwoWay = m_Settings.TwoWayCoupling,
         };
 
-        public void Run(VerletParticleSystem system, in SubstepContext context) => Job(system, context).Run();
 
         public JobHandle Schedule(VerletParticleSystem system, in SubstepContext context, JobHandle dependsOn) => Job(system, context).Schedule(dependsOn);
 

@@ -1,5 +1,6 @@
 using System;
 using System.Collections.Generic;
+using OpenPbd.Constraints;
 using OpenPbd.Dynamics;
 using OpenPbd.Solver;
 using Unity.Burst;
@@ -13,8 +14,8 @@ namespace OpenPbd.Collision
     /// Optional particle-particle collision (off unless added to a simulation): self-collision of a body, and collision
     /// between bodies simulated in the same <see cref="VerletParticleSystem"/>. Each iteration hashes the particles into a
     /// uniform grid of cell size 2 r_max (Teschner et al. 2003, "Optimized Spatial Hashing for Collision Detection of
-    /// Deformable Objects") and pushes apart every pair closer than r_a + r_b, in proportion to their inverse masses:
-    /// <code>C = |x_a - x_b| - (r_a + r_b) &gt;= 0</code>. Pairs joined by a stick never collide.
+    /// Deformable Objects") and pushes apart every pair closer than r_a + r_b (<see cref="ParticleContactConstraint"/>). Pairs joined by a stick
+    /// never collide. Bodies in different systems collide through <see cref="SimulationWorld"/>.
     /// </summary>
     public sealed class ParticleCollisionSolver : IConstraintSolver, IDisposable
     {
@@ -53,7 +54,6 @@ namespace OpenPbd.Collision
             DefaultRadius = m_DefaultRadius,
         };
 
-        public void Run(VerletParticleSystem system, in SubstepContext context) => Job(system).Run();
 
         public JobHandle Schedule(VerletParticleSystem system, in SubstepContext context, JobHandle dependsOn) => Job(system).Schedule(dependsOn);
 
@@ -135,16 +135,13 @@ namespace OpenPbd.Collision
 
         void Separate(int i, int j)
         {
-            float wi = InverseMasses[i], wj = InverseMasses[j];
-            if (wi + wj <= 0f) return;
-            float3 d = Positions[i] + Displacements[i] - Positions[j] - Displacements[j];
+            float3 di = Displacements[i], dj = Displacements[j];
+            float3 pi = Positions[i] + di, pj = Positions[j] + dj;
             float rest = Radius(i) + Radius(j);
-            float lengthSq = math.lengthsq(d);
-            if (lengthSq >= rest * rest || lengthSq < 1e-24f || IsJoined(i, j)) return;
-            float length = math.sqrt(lengthSq);
-            float3 correction = (rest - length) / (length * (wi + wj)) * d;
-            Displacements[i] += wi * correction;
-            Displacements[j] -= wj * correction;
+            if (math.distancesq(pi, pj) >= rest * rest || IsJoined(i, j)) return; // the binary search only for pairs in contact
+            if (!ParticleContactConstraint.Project(pi, pj, InverseMasses[i], InverseMasses[j], rest, float.PositiveInfinity, ref di, ref dj)) return;
+            Displacements[i] = di;
+            Displacements[j] = dj;
         }
     }
 }

@@ -49,8 +49,7 @@ namespace OpenPbd.Components
         int m_JBeamTriangles = -1;
 
         // Sleeping: the policy's state (SleepPolicy), the body's world bounds after its last step, and what the scene looked
-        // like when it fell asleep (a difference wakes it). Every enabled body is in s_Active, for the triggers between bodies.
-        static readonly List<Softbody> s_Active = new List<Softbody>();
+        // like when it fell asleep (a difference wakes it). Every enabled body is in SoftbodyWorld.Bodies, for the triggers between bodies.
         SleepState m_Sleep;
         WorldBounds m_Bounds = WorldBounds.Empty;
         SoftbodySettings m_SleepSettings;
@@ -87,7 +86,10 @@ namespace OpenPbd.Components
         /// <summary>The triangles of the JBeam model the graph was read from (collision surfaces, not simulated), or -1 when it was not read from JBeam.</summary>
         public int JBeamTriangleCount => IsBuilt ? m_JBeamTriangles : -1;
 
-        /// <summary>Wall-clock time (ms) of the last step's simulation: the solver's substeps and the contact impulses (0 before the first step).</summary>
+        /// <summary>
+        /// Wall-clock time (ms) of the last step's simulation: the solver's substeps (0 before the first step). For a body
+        /// stepped by <see cref="SoftbodyWorld"/>, the step of every body stepped with it, which share the worker threads.
+        /// </summary>
         public double LastStepMilliseconds { get; private set; }
 
         /// <summary>World position of the body's frame: world = Origin + local position.</summary>
@@ -104,7 +106,7 @@ namespace OpenPbd.Components
 
         void OnEnable()
         {
-            s_Active.Add(this);
+            SoftbodyWorld.Register(this);
             // A body added by AddComponent at runtime gets its source right after: it is built at Start then.
             if (source.IsSet(gameObject)) Build();
         }
@@ -116,7 +118,7 @@ namespace OpenPbd.Components
 
         void OnDisable()
         {
-            s_Active.Remove(this);
+            SoftbodyWorld.Unregister(this);
             Release();
             m_Attempted = false;
         }
@@ -129,22 +131,36 @@ namespace OpenPbd.Components
 
         void FixedUpdate()
         {
-            if (settings.updateMode == SoftbodyUpdateMode.FixedUpdate) Step(Time.deltaTime);
+            if (settings.updateMode == SoftbodyUpdateMode.FixedUpdate) SoftbodyWorld.StepDue(this, Time.deltaTime);
         }
 
         void Update()
         {
-            if (settings.updateMode == SoftbodyUpdateMode.Update) Step(Time.deltaTime);
+            if (settings.updateMode == SoftbodyUpdateMode.Update) SoftbodyWorld.StepDue(this, Time.deltaTime);
         }
 
         /// <summary>
-        /// Steps the body by <paramref name="dt"/> seconds (the component calls it; call it yourself only with the update
-        /// mode's method not running). A changed source or graph setting rebuilds first; gravity is read from
-        /// Physics.gravity every step. Does nothing for dt &lt;= 0 (a paused game).
+        /// Steps the body by <paramref name="dt"/> seconds alone, waiting for its own jobs (the component is stepped with
+        /// every other body by <see cref="SoftbodyWorld"/>; call this yourself only with the update mode's method not
+        /// running). A changed source or graph setting rebuilds first; gravity is read from Physics.gravity every step.
+        /// Does nothing for dt &lt;= 0 (a paused game).
         /// </summary>
         public void Step(float dt)
         {
-            if (!(dt > 0f)) return;
+            if (!BeginStep(dt)) return;
+            m_StepTimer.Restart();
+            FrameStep step = m_Simulation.Step(dt);
+            EndStep(step, m_StepTimer.Elapsed.TotalMilliseconds);
+        }
+
+        /// <summary>
+        /// The main-thread work before a step's jobs: rebuilds for a changed source, applies changed settings, checks the
+        /// wake triggers of a sleeping body and the level of detail, and gives the simulation this step's settings.
+        /// Returns whether the body steps now (built, awake, not frozen).
+        /// </summary>
+        internal bool BeginStep(float dt)
+        {
+            if (!(dt > 0f)) return false;
             if (settings.Sanitize() && !m_WarnedSettings)
             {
                 m_WarnedSettings = true; // set from code out of range: clamped every step, said once
@@ -153,27 +169,40 @@ namespace OpenPbd.Components
             if (IsBuilt && !m_BuiltSource.Equals(source)) Rebuild(); // a new graph: rebuilt at the transform's pose
             else if (IsBuilt && GraphSettingsChanged()) ApplyGraphSettings(); // same graph: changed in place, no jump
             else if (!IsBuilt && !m_AttemptedSource.Equals(source)) Build(); // a failed source was changed: try again
-            if (!IsBuilt) return;
+            if (!IsBuilt) return false;
             if (m_Sleep.Asleep)
             {
                 WakeReason reason = WakeTrigger(dt);
-                if (reason == WakeReason.None) { SleptSteps++; return; } // asleep: no job, the state untouched
+                if (reason == WakeReason.None) { SleptSteps++; return false; } // asleep: no job, the state untouched
                 Wake(reason);
             }
             int substeps = DetailPolicy.Substeps(settings.substeps, settings.ToDetailSettings(), settings.levelOfDetail ? NearestCameraDistance() : 0f,
                 !settings.levelOfDetail || IsSeen());
             DetailSubsteps = substeps;
-            if (substeps == 0) { FrozenSteps++; return; } // unseen and frozen: no job, the skin keeps its pose
-            m_StepTimer.Restart();
+            if (substeps == 0) { FrozenSteps++; return false; } // unseen and frozen: no job, the skin keeps its pose
             Vector3 g = Physics.gravity;
             SolverSettings solverSettings = settings.ToSolverSettings(new float3(g.x, g.y, g.z));
             solverSettings.Substeps = substeps;
             m_Simulation.Settings = solverSettings;
             m_Scene.LayerMask = settings.collisionLayers;
-            FrameStep step = m_Simulation.Step(dt);
+            return true;
+        }
+
+        /// <summary>How <see cref="SoftbodyWorld"/> steps this body with the others (valid after <see cref="BeginStep"/> returned true).</summary>
+        internal WorldMember WorldMember => new WorldMember
+        {
+            Simulation = m_Simulation,
+            DefaultRadius = settings.ToCollisionSettings().DefaultRadius,
+            Layer = gameObject.layer,
+            CollisionMask = settings.collisionLayers,
+            MaxDepenetrationSpeed = settings.ToCollisionSettings().MaxDepenetrationSpeed,
+        };
+
+        /// <summary>The main-thread work after a step's jobs completed: impulses on rigidbodies, bounds, the sleep timer.</summary>
+        internal void EndStep(FrameStep step, double milliseconds)
+        {
             m_Scene.ApplyImpulses();
-            m_StepTimer.Stop();
-            LastStepMilliseconds = m_StepTimer.Elapsed.TotalMilliseconds;
+            LastStepMilliseconds = milliseconds;
             UpdateBounds();
             m_Sleep = SleepPolicy.AfterStep(m_Sleep, settings.ToSleepSettings(), SleepPolicy.MaxSpeed(Velocities), step.SimulatedDt);
             if (m_Sleep.Asleep) FallAsleep();
@@ -245,8 +274,12 @@ namespace OpenPbd.Components
             if (!t.position.Equals(m_SleepPosition) || !t.rotation.Equals(m_SleepRotation) || !t.lossyScale.Equals(m_SleepScale)) return WakeReason.Transform;
             if (m_Scene.SceneChanged(m_Simulation.System, dt)) return WakeReason.Contact;
             float margin = SleepSettings.Default.ContactMargin;
-            foreach (var other in s_Active)
+            var bodies = SoftbodyWorld.Bodies;
+            for (int i = 0; i < bodies.Count; i++) // not foreach: an interface's enumerator is boxed, and a sleeping body allocates nothing
+            {
+                var other = bodies[i];
                 if (other != this && other.IsBuilt && !other.m_Sleep.Asleep && SleepPolicy.Near(m_Bounds, other.m_Bounds, margin)) return WakeReason.Contact;
+            }
             return WakeReason.None;
         }
 
@@ -254,9 +287,10 @@ namespace OpenPbd.Components
         void WakeNear(double3 worldPoint)
         {
             float distance = SleepSettings.Default.BreakDistance;
-            for (int i = 0; i < s_Active.Count; i++)
+            var bodies = SoftbodyWorld.Bodies;
+            for (int i = 0; i < bodies.Count; i++)
             {
-                var other = s_Active[i];
+                var other = bodies[i];
                 if (other != this && other.m_Sleep.Asleep && SleepPolicy.Near(other.m_Bounds, worldPoint, distance)) other.Wake(WakeReason.StickBroken);
             }
         }

@@ -127,8 +127,6 @@ namespace OpenPbd.Solver
             InvH = context.InvH,
         };
 
-        public void Run(VerletParticleSystem system, in SubstepContext context) { if (m_Count > 0) Job(system, context).Run(); }
-
         public JobHandle Schedule(VerletParticleSystem system, in SubstepContext context, JobHandle dependsOn) =>
             m_Count > 0 ? Job(system, context).Schedule(dependsOn) : dependsOn;
 

@@ -13,15 +13,16 @@ namespace OpenPbd.Solver
         /// <summary>Once per frame before the substeps (e.g. to gather collision candidates for the frame).</summary>
         void BeginFrame(VerletParticleSystem system, float frameDt);
 
-        /// <summary>Projects the constraints once on the calling thread (sequential mode).</summary>
-        void Run(VerletParticleSystem system, in SubstepContext context);
-
-        /// <summary>Schedules one projection of the constraints after <paramref name="dependsOn"/> (colored mode).</summary>
+        /// <summary>
+        /// Schedules one projection of the constraints after <paramref name="dependsOn"/>: in the order the thesis gives
+        /// on one thread (<see cref="SolverMode.Sequential"/>), or in parallel where the constraints allow it
+        /// (<see cref="SolverMode.Colored"/>, <see cref="SubstepContext.Mode"/>).
+        /// </summary>
         JobHandle Schedule(VerletParticleSystem system, in SubstepContext context, JobHandle dependsOn);
 
         /// <summary>
-        /// After the substep's positions and velocities are committed: a velocity pass (e.g. restitution, Müller et al. 2020),
-        /// run on the calling thread; a solver without one returns <paramref name="dependsOn"/>.
+        /// After the substep's positions and velocities are committed: schedules a velocity pass (e.g. restitution, Müller
+        /// et al. 2020) after <paramref name="dependsOn"/>; a solver without one returns <paramref name="dependsOn"/>.
         /// </summary>
         JobHandle ScheduleVelocityPass(VerletParticleSystem system, in SubstepContext context, JobHandle dependsOn);
 

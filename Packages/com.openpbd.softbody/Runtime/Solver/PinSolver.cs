@@ -12,8 +12,6 @@ namespace OpenPbd.Solver
 
         public void EndFrame(VerletParticleSystem system, float frameDt) { }
 
-        public void Run(VerletParticleSystem system, in SubstepContext context) => Job(system).Run();
-
         public JobHandle Schedule(VerletParticleSystem system, in SubstepContext context, JobHandle dependsOn) =>
             Job(system).Schedule(dependsOn);
 

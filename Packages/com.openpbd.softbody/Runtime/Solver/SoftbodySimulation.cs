@@ -41,6 +41,7 @@ namespace OpenPbd.Solver
             get => m_Settings;
             set
             {
+                if (m_Stepping) throw new InvalidOperationException("the settings cannot change while a frame is being stepped (between BeginStep and EndStep)");
                 value.Validate();
                 bool reorder = value.Mode != m_Settings.Mode;
                 m_Settings = value;
@@ -168,79 +169,147 @@ namespace OpenPbd.Solver
         /// <summary>Steps one frame of <see cref="SolverSettings.Dt"/>.</summary>
         public FrameStep Step() => Step(m_Settings.Dt);
 
-        /// <summary>Steps one frame of <paramref name="dt"/> seconds (positive and finite, else ArgumentException).</summary>
+        /// <summary>
+        /// Steps one frame of <paramref name="dt"/> seconds (positive and finite, else ArgumentException): <see cref="BeginStep"/>,
+        /// every substep's jobs (<see cref="ScheduleSubstep"/>), one wait for them, <see cref="EndStep"/>.
+        /// </summary>
         public FrameStep Step(float dt)
         {
+            FrameStep step = BeginStep(dt);
+            JobHandle handle = default;
+            for (int s = 0; s < step.Substeps; s++) handle = ScheduleSubstep(handle);
+            handle.Complete();
+            EndStep();
+            return step;
+        }
+
+        FrameStep m_Step;
+        SubstepContext m_Context;
+        bool m_Plastic, m_Stepping;
+        int m_Substep;
+
+        /// <summary>How the frame begun last (<see cref="BeginStep"/>) is split.</summary>
+        public FrameStep CurrentStep => m_Step;
+
+        /// <summary>Whether a frame was begun (<see cref="BeginStep"/>) and not yet ended (<see cref="EndStep"/>).</summary>
+        public bool IsStepping => m_Stepping;
+
+        /// <summary>
+        /// Begins a frame of <paramref name="dt"/> seconds on the main thread, scheduling nothing: re-centres the local
+        /// frame, splits the frame into at least <paramref name="minSubsteps"/> substeps (more if the settings ask; a
+        /// <see cref="SimulationWorld"/> steps bodies in contact with the same substeps), and calls each solver's BeginFrame.
+        /// Then schedule the substeps in order (<see cref="ScheduleSubstep"/>, or its three phases), complete them, and call
+        /// <see cref="EndStep"/>; the system's arrays belong to the jobs until then.
+        /// </summary>
+        public FrameStep BeginStep(float dt, int minSubsteps = 0)
+        {
             Check.Positive(dt, nameof(dt));
+            if (m_Stepping) throw new InvalidOperationException("BeginStep was called twice: end the frame begun first with EndStep");
             System.Recenter();
-            FrameStep step = Plan(dt, m_Settings);
-            foreach (var solver in m_Solvers) solver.BeginFrame(System, step.SimulatedDt);
-            var context = new SubstepContext
+            SolverSettings settings = m_Settings;
+            settings.Substeps = math.max(settings.Substeps, minSubsteps);
+            m_Step = Plan(dt, settings);
+            foreach (var solver in m_Solvers) solver.BeginFrame(System, m_Step.SimulatedDt);
+            m_Context = new SubstepContext
             {
-                H = step.H,
-                InvH = 1f / step.H,
+                H = m_Step.H,
+                InvH = 1f / m_Step.H,
                 Iterations = m_Settings.Iterations,
                 Gravity = m_Settings.Gravity,
                 CorrectPbdStiffness = m_Settings.CorrectPbdStiffness,
+                Mode = m_Settings.Mode,
             };
-            bool parallel = m_Settings.Mode == SolverMode.Colored;
-            bool plastic = StickPlasticity.CanYield(System.StickLimits.AsReadOnly(), System.Sticks.AsReadOnly()); // no stick can yield: no pass
-            if (plastic) PlasticityPasses += step.Substeps;
-            JobHandle handle = default;
-            for (int s = 0; s < step.Substeps; s++)
+            m_Plastic = StickPlasticity.CanYield(System.StickLimits.AsReadOnly(), System.Sticks.AsReadOnly()); // no stick can yield: no pass
+            if (m_Plastic) PlasticityPasses += m_Step.Substeps;
+            m_Substep = 0;
+            m_Stepping = true;
+            return m_Step;
+        }
+
+        /// <summary>Schedules the next substep whole after <paramref name="dependsOn"/>: predict, the iterations, commit.</summary>
+        public JobHandle ScheduleSubstep(JobHandle dependsOn)
+        {
+            JobHandle handle = SchedulePredict(dependsOn);
+            for (int it = 0; it < m_Settings.Iterations; it++) handle = ScheduleIteration(handle);
+            return ScheduleCommit(handle);
+        }
+
+        /// <summary>The next substep's first phase: Verlet prediction of the displacements, and the XPBD multipliers cleared.</summary>
+        public JobHandle SchedulePredict(JobHandle dependsOn)
+        {
+            RequireStepping();
+            if (m_Substep >= m_Step.Substeps) throw new InvalidOperationException($"all {m_Step.Substeps} substeps of the frame were scheduled");
+            m_Context.HPrevious = PreviousSubstep;
+            m_Context.Time = m_Substep * m_Step.H;
+            var integrate = new IntegrateJob
             {
-                context.HPrevious = PreviousSubstep;
-                context.Time = s * step.H;
-                var integrate = new IntegrateJob
-                {
-                    Velocities = System.Velocities,
-                    Displacements = System.Displacements,
-                    Forces = System.Forces,
-                    InverseMasses = System.InverseMasses,
-                    Context = context,
-                    Drag = m_Settings.Drag,
-                    MaxSpeed = m_Settings.MaxSpeed,
-                };
-                var clear = new ClearLambdasJob { Lambdas = System.Lambdas };
-                var plasticity = new PlasticityJob
+                Velocities = System.Velocities,
+                Displacements = System.Displacements,
+                Forces = System.Forces,
+                InverseMasses = System.InverseMasses,
+                Context = m_Context,
+                Drag = m_Settings.Drag,
+                MaxSpeed = m_Settings.MaxSpeed,
+            };
+            JobHandle handle = integrate.Schedule(System.ParticleCount, ParticleBatch, dependsOn);
+            return new ClearLambdasJob { Lambdas = System.Lambdas }.Schedule(handle);
+        }
+
+        /// <summary>One Gauss-Seidel iteration of the substep: the sticks, each added solver, then the pins.</summary>
+        public JobHandle ScheduleIteration(JobHandle dependsOn)
+        {
+            RequireStepping();
+            JobHandle handle = dependsOn;
+            foreach (var solver in m_Solvers) handle = solver.Schedule(System, m_Context, handle);
+            return handle;
+        }
+
+        /// <summary>The substep's last phase: sticks yield or break, the displacements are committed, the velocity passes run.</summary>
+        public JobHandle ScheduleCommit(JobHandle dependsOn)
+        {
+            RequireStepping();
+            JobHandle handle = dependsOn;
+            if (m_Plastic)
+                handle = new PlasticityJob
                 {
                     Positions = System.Positions,
                     Displacements = System.Displacements,
                     Lambdas = System.Lambdas,
                     Limits = System.StickLimits,
                     Sticks = System.Sticks,
-                    InvH = context.InvH,
-                };
-                var commit = new CommitJob { Positions = System.Positions, Velocities = System.Velocities, Displacements = System.Displacements, H = step.H };
-                if (parallel)
-                {
-                    handle = integrate.Schedule(System.ParticleCount, 1024, handle);
-                    handle = clear.Schedule(handle);
-                    for (int it = 0; it < m_Settings.Iterations; it++)
-                        foreach (var solver in m_Solvers) handle = solver.Schedule(System, context, handle);
-                    if (plastic) handle = plasticity.Schedule(System.StickCount, 1024, handle);
-                    handle = commit.Schedule(System.ParticleCount, 1024, handle);
-                    foreach (var solver in m_Solvers) handle = solver.ScheduleVelocityPass(System, context, handle);
-                }
-                else
-                {
-                    integrate.Run(System.ParticleCount);
-                    clear.Run();
-                    for (int it = 0; it < m_Settings.Iterations; it++)
-                        foreach (var solver in m_Solvers) solver.Run(System, context);
-                    if (plastic) plasticity.Run(System.StickCount);
-                    commit.Run(System.ParticleCount);
-                    foreach (var solver in m_Solvers) solver.ScheduleVelocityPass(System, context, default).Complete();
-                }
-                PreviousSubstep = step.H;
-            }
-            handle.Complete();
-            foreach (var solver in m_Solvers) solver.EndFrame(System, step.SimulatedDt);
+                    InvH = m_Context.InvH,
+                }.Schedule(System.StickCount, ParticleBatch, handle);
+            handle = new CommitJob { Positions = System.Positions, Velocities = System.Velocities, Displacements = System.Displacements, H = m_Step.H }
+                .Schedule(System.ParticleCount, ParticleBatch, handle);
+            foreach (var solver in m_Solvers) handle = solver.ScheduleVelocityPass(System, m_Context, handle);
+            PreviousSubstep = m_Step.H;
+            m_Substep++;
+            return handle;
+        }
+
+        /// <summary>
+        /// Ends the frame begun by <see cref="BeginStep"/>, once every substep was scheduled and its jobs completed: each
+        /// solver's EndFrame, the external forces cleared, time advanced, broken sticks reported.
+        /// </summary>
+        public FrameStep EndStep()
+        {
+            RequireStepping();
+            if (m_Substep != m_Step.Substeps) throw new InvalidOperationException($"{m_Substep} of the frame's {m_Step.Substeps} substeps were scheduled");
+            m_Stepping = false;
+            foreach (var solver in m_Solvers) solver.EndFrame(System, m_Step.SimulatedDt);
             for (int i = 0; i < System.ParticleCount; i++) System.Forces[i] = float3.zero;
-            Time += step.SimulatedDt;
+            Time += m_Step.SimulatedDt;
             Frame++;
             ReportBrokenSticks();
-            return step;
+            return m_Step;
+        }
+
+        /// <summary>Particles (or sticks) per work item of the per-particle jobs.</summary>
+        const int ParticleBatch = 1024;
+
+        void RequireStepping()
+        {
+            if (!m_Stepping) throw new InvalidOperationException("no frame was begun: call BeginStep first");
         }
 
         /// <summary>How a frame of <paramref name="dt"/> is split (see <see cref="SolverSettings"/>).</summary>

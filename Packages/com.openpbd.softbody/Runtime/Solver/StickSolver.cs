@@ -18,8 +18,8 @@ namespace OpenPbd.Solver
     }
 
     /// <summary>
-    /// Projects the system's sticks: one scalar Gauss-Seidel sweep in slot order (<see cref="Run"/>, sequential mode), or
-    /// colour batch after colour batch, each in lanes of four sticks (<see cref="StickLaneProjection"/>, colored mode). The
+    /// Projects the system's sticks: one scalar Gauss-Seidel sweep in slot order as one job (sequential mode), or colour
+    /// batch after colour batch, each in lanes of four sticks (<see cref="StickLaneProjection"/>, colored mode). The
     /// lane kernel is bit-identical to the scalar one and the sticks of a batch share no particle, so the colored result
     /// does not depend on the scheduling or the number of threads.
     /// </summary>
@@ -47,11 +47,10 @@ namespace OpenPbd.Solver
 
         public void EndFrame(VerletParticleSystem system, float frameDt) { }
 
-        public void Run(VerletParticleSystem system, in SubstepContext context) =>
-            IJobExtensions.Run(ProjectSticksJob.Over(system, context, 0, system.StickCount));
-
         public JobHandle Schedule(VerletParticleSystem system, in SubstepContext context, JobHandle dependsOn)
         {
+            if (context.Mode == SolverMode.Sequential)
+                return IJobExtensions.Schedule(ProjectSticksJob.Over(system, context, 0, system.StickCount), dependsOn);
             if (UsesOneJob(Scheduling, system.StickCount, JobsUtility.JobWorkerCount))
                 return IJobExtensions.Schedule(new ProjectStickBatchesJob
                 {

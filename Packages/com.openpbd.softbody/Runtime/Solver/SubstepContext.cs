@@ -25,5 +25,8 @@ namespace OpenPbd.Solver
 
         /// <summary>Whether PBD stiffness gets Müller's iteration correction.</summary>
         public bool CorrectPbdStiffness;
+
+        /// <summary>How the sticks are projected: in slot order on one thread, or colour batch after colour batch.</summary>
+        public SolverMode Mode;
     }
 }

@@ -280,8 +280,6 @@ namespace OpenPbd.UnityScene
             UnityColliders.ApplyImpulses(m_Solver, m_Colliders, m_Fixed.Length, m_FramePositions);
         }
 
-        public void Run(VerletParticleSystem system, in SubstepContext context) => m_Solver?.Run(system, context);
-
         public JobHandle Schedule(VerletParticleSystem system, in SubstepContext context, JobHandle dependsOn) =>
             m_Solver != null ? m_Solver.Schedule(system, context, dependsOn) : dependsOn;
 

@@ -1,0 +1,110 @@
+using System.Collections.Generic;
+using OpenPbd.Solver;
+using UnityEngine;
+
+namespace OpenPbd.Components
+{
+    /// <summary>
+    /// The scene's soft bodies, stepped together: a static registry of every enabled <see cref="Softbody"/>, created on
+    /// demand. In each fixed step (or frame, for <see cref="SoftbodyUpdateMode.Update"/>) the first body's FixedUpdate
+    /// (Update) steps every body of that update mode at once through one <see cref="SimulationWorld"/>: each body's
+    /// main-thread checks (rebuilds, sleeping, level of detail), then every awake body's jobs scheduled before any is
+    /// waited for, so the bodies share the worker threads and the main thread waits once; bodies whose bounds meet
+    /// collide with each other there (each one's layer in the other's collision layers). Sleeping and frozen bodies
+    /// schedule nothing.
+    /// </summary>
+    public static class SoftbodyWorld
+    {
+        static readonly List<Softbody> s_Bodies = new List<Softbody>();
+        static readonly List<Softbody> s_Due = new List<Softbody>();
+        static readonly List<Softbody> s_Snapshot = new List<Softbody>();
+        static readonly List<WorldMember> s_Members = new List<WorldMember>();
+        static readonly List<FrameStep> s_Steps = new List<FrameStep>();
+        static readonly System.Diagnostics.Stopwatch s_Timer = new System.Diagnostics.Stopwatch();
+        static SimulationWorld s_World;
+        static double s_LastFixedTime = double.NaN;
+        static int s_LastFrame = -1;
+
+        /// <summary>
+        /// Whether bodies are stepped together (default). Off: each body steps alone in its own FixedUpdate or Update and
+        /// waits for its own jobs, and bodies in different systems do not collide.
+        /// </summary>
+        public static bool Enabled { get; set; } = true;
+
+        /// <summary>Every enabled body, in the order they were enabled.</summary>
+        public static IReadOnlyList<Softbody> Bodies => s_Bodies;
+
+        /// <summary>Bodies whose jobs the last <see cref="Step"/> scheduled (awake and not frozen).</summary>
+        public static int LastSteppedBodies { get; private set; }
+
+        /// <summary>Pairs of bodies in contact in the last <see cref="Step"/>.</summary>
+        public static int LastBodyPairs => s_World?.LastBodyPairs ?? 0;
+
+        /// <summary>Candidate particle pairs between bodies in the last <see cref="Step"/>.</summary>
+        public static int LastContactPairs => s_World?.LastContactPairs ?? 0;
+
+        internal static void Register(Softbody body) => s_Bodies.Add(body);
+
+        /// <summary>The last body gone frees the world's native buffers.</summary>
+        internal static void Unregister(Softbody body)
+        {
+            s_Bodies.Remove(body);
+            if (s_Bodies.Count > 0 || s_World == null) return;
+            s_World.Dispose();
+            s_World = null;
+        }
+
+        /// <summary>A body's FixedUpdate or Update: the first call of the fixed step (frame) steps every body of its update mode.</summary>
+        internal static void StepDue(Softbody caller, float dt)
+        {
+            if (!Enabled)
+            {
+                caller.Step(dt);
+                return;
+            }
+            SoftbodyUpdateMode mode = caller.settings.updateMode;
+            if (mode == SoftbodyUpdateMode.FixedUpdate)
+            {
+                if (Time.fixedTimeAsDouble.Equals(s_LastFixedTime)) return;
+                s_LastFixedTime = Time.fixedTimeAsDouble;
+            }
+            else
+            {
+                if (Time.frameCount == s_LastFrame) return;
+                s_LastFrame = Time.frameCount;
+            }
+            Step(mode, dt);
+        }
+
+        /// <summary>
+        /// Steps every enabled body whose update mode is <paramref name="mode"/> by <paramref name="dt"/> seconds, together
+        /// (see the class summary). The component calls it; call it yourself only with the bodies' update method not
+        /// running. Does nothing for dt &lt;= 0.
+        /// </summary>
+        public static void Step(SoftbodyUpdateMode mode, float dt)
+        {
+            LastSteppedBodies = 0;
+            if (!(dt > 0f)) return;
+            s_Snapshot.Clear();
+            s_Snapshot.AddRange(s_Bodies); // a rebuild's events may enable or disable bodies
+            s_Due.Clear();
+            s_Members.Clear();
+            foreach (var body in s_Snapshot)
+            {
+                if (body == null || !body.isActiveAndEnabled || body.settings.updateMode != mode || !body.BeginStep(dt)) continue;
+                s_Due.Add(body);
+                s_Members.Add(body.WorldMember);
+            }
+            s_Snapshot.Clear();
+            LastSteppedBodies = s_Due.Count;
+            if (s_Due.Count == 0) return;
+            s_World ??= new SimulationWorld();
+            s_Timer.Restart();
+            s_World.Step(s_Members, dt, s_Steps);
+            double ms = s_Timer.Elapsed.TotalMilliseconds;
+            for (int k = 0; k < s_Due.Count; k++) s_Due[k].EndStep(s_Steps[k], ms);
+            s_Due.Clear();
+            s_Members.Clear();
+        }
+    }
+}

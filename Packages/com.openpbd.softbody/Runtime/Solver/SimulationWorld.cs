@@ -1,0 +1,275 @@
+using System;
+using System.Collections.Generic;
+using OpenPbd.Collision;
+using OpenPbd.Dynamics;
+using Unity.Collections;
+using Unity.Jobs;
+using Unity.Mathematics;
+
+namespace OpenPbd.Solver
+{
+    /// <summary>One simulation stepped by a <see cref="SimulationWorld"/>, with what decides whom it collides with.</summary>
+    public struct WorldMember
+    {
+        public SoftbodySimulation Simulation;
+
+        /// <summary>The contact radius (m) of particles whose own radius is 0.</summary>
+        public float DefaultRadius;
+
+        /// <summary>The member's layer (0-31).</summary>
+        public int Layer;
+
+        /// <summary>The layers it collides with (bit i: layer i); two members collide when each one's layer is in the other's mask.</summary>
+        public int CollisionMask;
+
+        /// <summary>How fast (m/s) a particle overlapping another body's at a substep's start is pushed out (the smaller of a pair's).</summary>
+        public float MaxDepenetrationSpeed;
+    }
+
+    /// <summary>
+    /// Steps many simulations in one schedule: every member's substep jobs are scheduled before any is waited for, each
+    /// member a chain of its own after no other's, so the members share the worker threads and the main thread waits
+    /// once per step. Members whose bounds, grown by the frame's motion, overlap form an island:
+    /// they step with the same substeps (the largest any of them asks for) and, after each Gauss-Seidel iteration, their
+    /// candidate particle pairs are separated (<see cref="BodyContactsJob"/>, <see cref="Constraints.ParticleContactConstraint"/>),
+    /// the path for collisions between bodies in different systems. The pairs are gathered once per frame on the main
+    /// thread, among the particles inside the other body's grown bounds: O(n_a n_b) for the overlapping parts.
+    /// </summary>
+    public sealed class SimulationWorld : IDisposable
+    {
+        /// <summary>A pair of members in contact this frame and the candidate particle pairs between them.</summary>
+        sealed class BodyPair
+        {
+            public int A, B;
+            public NativeArray<int2> Pairs;
+            public int Count;
+        }
+
+        readonly List<BodyPair> m_Pairs = new List<BodyPair>();
+        readonly List<BodyPair> m_PairPool = new List<BodyPair>();
+        readonly List<int> m_Subset = new List<int>();
+        readonly List<int2> m_Found = new List<int2>();
+        WorldBounds[] m_Bounds = new WorldBounds[0];
+        float[] m_Speeds = new float[0];
+        int[] m_Island = new int[0], m_Substeps = new int[0], m_Size = new int[0];
+        JobHandle[] m_Handles = new JobHandle[0];
+
+        /// <summary>Pairs of members that were in contact in the last step.</summary>
+        public int LastBodyPairs => m_Pairs.Count;
+
+        /// <summary>Candidate particle pairs between members in the last step.</summary>
+        public int LastContactPairs { get; private set; }
+
+        /// <summary>
+        /// Steps every member by <paramref name="dt"/> seconds (see the class summary) and writes each member's
+        /// <see cref="FrameStep"/> to <paramref name="steps"/> (cleared first) in the members' order.
+        /// </summary>
+        public void Step(IReadOnlyList<WorldMember> members, float dt, List<FrameStep> steps)
+        {
+            Check.Positive(dt, nameof(dt));
+            int n = members.Count;
+            steps.Clear();
+            Grow(n);
+            FindIslands(members, dt);
+            for (int k = 0; k < n; k++)
+            {
+                var sim = members[k].Simulation;
+                steps.Add(sim.BeginStep(dt, m_Substeps[m_Island[k]]));
+            }
+            GatherPairs(members);
+            JobHandle all = default;
+            for (int k = 0; k < n; k++)
+            {
+                if (m_Island[k] != k) continue; // scheduled with its island's root
+                all = JobHandle.CombineDependencies(all, m_Size[k] == 1 ? ScheduleAlone(members[k].Simulation) : ScheduleIsland(members, k));
+            }
+            JobHandle.ScheduleBatchedJobs();
+            all.Complete();
+            for (int k = 0; k < n; k++) members[k].Simulation.EndStep();
+        }
+
+        static JobHandle ScheduleAlone(SoftbodySimulation sim)
+        {
+            JobHandle h = default;
+            for (int s = 0; s < sim.CurrentStep.Substeps; s++) h = sim.ScheduleSubstep(h);
+            return h;
+        }
+
+        /// <summary>The island of <paramref name="root"/>: substep by substep, iteration by iteration, the contacts after each iteration.</summary>
+        JobHandle ScheduleIsland(IReadOnlyList<WorldMember> members, int root)
+        {
+            int n = members.Count, substeps = members[root].Simulation.CurrentStep.Substeps, iterations = 0;
+            for (int k = 0; k < n; k++)
+            {
+                m_Handles[k] = default;
+                if (m_Island[k] == root) iterations = math.max(iterations, members[k].Simulation.Settings.Iterations);
+            }
+            for (int s = 0; s < substeps; s++)
+            {
+                for (int k = 0; k < n; k++) if (m_Island[k] == root) m_Handles[k] = members[k].Simulation.SchedulePredict(m_Handles[k]);
+                for (int it = 0; it < iterations; it++)
+                {
+                    for (int k = 0; k < n; k++)
+                        if (m_Island[k] == root && it < members[k].Simulation.Settings.Iterations)
+                            m_Handles[k] = members[k].Simulation.ScheduleIteration(m_Handles[k]);
+                    foreach (var pair in m_Pairs)
+                    {
+                        if (m_Island[pair.A] != root || pair.Count == 0) continue;
+                        JobHandle h = Contacts(members[pair.A], members[pair.B], pair).Schedule(JobHandle.CombineDependencies(m_Handles[pair.A], m_Handles[pair.B]));
+                        m_Handles[pair.A] = m_Handles[pair.B] = h;
+                    }
+                }
+                for (int k = 0; k < n; k++) if (m_Island[k] == root) m_Handles[k] = members[k].Simulation.ScheduleCommit(m_Handles[k]);
+            }
+            JobHandle all = default;
+            for (int k = 0; k < n; k++) if (m_Island[k] == root) all = JobHandle.CombineDependencies(all, m_Handles[k]);
+            return all;
+        }
+
+        static BodyContactsJob Contacts(in WorldMember a, in WorldMember b, BodyPair pair)
+        {
+            VerletParticleSystem sa = a.Simulation.System, sb = b.Simulation.System;
+            return new BodyContactsJob
+            {
+                PositionsA = sa.Positions,
+                PositionsB = sb.Positions,
+                DisplacementsA = sa.Displacements,
+                DisplacementsB = sb.Displacements,
+                InverseMassesA = sa.InverseMasses,
+                InverseMassesB = sb.InverseMasses,
+                RadiiA = sa.Radii,
+                RadiiB = sb.Radii,
+                Pairs = pair.Pairs,
+                PairCount = pair.Count,
+                DefaultRadiusA = a.DefaultRadius,
+                DefaultRadiusB = b.DefaultRadius,
+                OffsetB = (float3)(sb.Origin - sa.Origin),
+                MaxDepenetration = math.min(a.MaxDepenetrationSpeed, b.MaxDepenetrationSpeed) * a.Simulation.CurrentStep.H,
+            };
+        }
+
+        void Grow(int n)
+        {
+            if (m_Bounds.Length >= n) return;
+            Array.Resize(ref m_Bounds, n);
+            Array.Resize(ref m_Speeds, n);
+            Array.Resize(ref m_Island, n);
+            Array.Resize(ref m_Substeps, n);
+            Array.Resize(ref m_Size, n);
+            Array.Resize(ref m_Handles, n);
+        }
+
+        static bool Collide(in WorldMember a, in WorldMember b) =>
+            ((a.CollisionMask >> (b.Layer & 31)) & 1) != 0 && ((b.CollisionMask >> (a.Layer & 31)) & 1) != 0;
+
+        /// <summary>Bounds and speeds, the pairs of members whose grown bounds overlap, their islands (union-find) and each island's substeps.</summary>
+        void FindIslands(IReadOnlyList<WorldMember> members, float dt)
+        {
+            int n = members.Count;
+            foreach (var pair in m_Pairs) m_PairPool.Add(pair);
+            m_Pairs.Clear();
+            for (int k = 0; k < n; k++)
+            {
+                var system = members[k].Simulation.System;
+                m_Bounds[k] = SleepPolicy.Bounds(system.Positions.AsReadOnly(), system.Radii.AsReadOnly(), members[k].DefaultRadius, system.Origin);
+                m_Speeds[k] = SleepPolicy.MaxSpeed(system.Velocities.AsReadOnly());
+                m_Island[k] = k;
+                m_Substeps[k] = 0;
+                m_Size[k] = 0;
+            }
+            for (int a = 0; a < n; a++)
+            for (int b = a + 1; b < n; b++)
+            {
+                FrameStep pa = SoftbodySimulation.Plan(dt, members[a].Simulation.Settings), pb = SoftbodySimulation.Plan(dt, members[b].Simulation.Settings);
+                if (pa.SimulatedDt != pb.SimulatedDt || !Collide(members[a], members[b])) continue; // different frame lengths cannot step together
+                double margin = (m_Speeds[a] + m_Speeds[b]) * (double)pa.SimulatedDt;
+                if (!(margin < double.PositiveInfinity) || !SleepPolicy.Near(m_Bounds[a], m_Bounds[b], margin)) continue;
+                m_Pairs.Add(RentPair(a, b));
+                Union(a, b);
+            }
+            for (int k = 0; k < n; k++) m_Size[m_Island[k] = Find(k)]++;
+            for (int k = 0; k < n; k++)
+                m_Substeps[m_Island[k]] = math.max(m_Substeps[m_Island[k]], SoftbodySimulation.Plan(dt, members[k].Simulation.Settings).Substeps);
+        }
+
+        BodyPair RentPair(int a, int b)
+        {
+            BodyPair pair;
+            if (m_PairPool.Count > 0) { pair = m_PairPool[m_PairPool.Count - 1]; m_PairPool.RemoveAt(m_PairPool.Count - 1); }
+            else pair = new BodyPair();
+            pair.A = a;
+            pair.B = b;
+            pair.Count = 0;
+            return pair;
+        }
+
+        int Find(int k)
+        {
+            while (m_Island[k] != k) k = m_Island[k] = m_Island[m_Island[k]];
+            return k;
+        }
+
+        void Union(int a, int b)
+        {
+            int ra = Find(a), rb = Find(b);
+            if (ra != rb) m_Island[math.max(ra, rb)] = math.min(ra, rb);
+        }
+
+        /// <summary>For each pair of members in contact: the particle pairs closer than their radii plus the frame's motion.</summary>
+        void GatherPairs(IReadOnlyList<WorldMember> members)
+        {
+            LastContactPairs = 0;
+            foreach (var pair in m_Pairs)
+            {
+                WorldMember a = members[pair.A], b = members[pair.B];
+                VerletParticleSystem sa = a.Simulation.System, sb = b.Simulation.System;
+                float dt = a.Simulation.CurrentStep.SimulatedDt;
+                float margin = (m_Speeds[pair.A] + m_Speeds[pair.B]) * dt;
+                float3 offset = (float3)(sb.Origin - sa.Origin);
+                Inside(sb, b.DefaultRadius, m_Bounds[pair.A], margin);
+                m_Found.Clear();
+                for (int i = 0; i < sa.ParticleCount; i++)
+                {
+                    float3 pa = sa.Positions[i];
+                    float ra = Radius(sa, i, a.DefaultRadius);
+                    if (!Within(m_Bounds[pair.B], sa.Origin + (double3)pa, margin + ra)) continue;
+                    foreach (int j in m_Subset)
+                    {
+                        float reach = ra + Radius(sb, j, b.DefaultRadius) + margin;
+                        if (math.distancesq(pa, sb.Positions[j] + offset) < reach * reach) m_Found.Add(new int2(i, j));
+                    }
+                }
+                if (!pair.Pairs.IsCreated || pair.Pairs.Length < m_Found.Count)
+                {
+                    if (pair.Pairs.IsCreated) pair.Pairs.Dispose();
+                    pair.Pairs = new NativeArray<int2>(math.max(64, 2 * m_Found.Count), Allocator.Persistent);
+                }
+                for (int k = 0; k < m_Found.Count; k++) pair.Pairs[k] = m_Found[k];
+                pair.Count = m_Found.Count;
+                LastContactPairs += pair.Count;
+            }
+        }
+
+        static float Radius(VerletParticleSystem system, int i, float defaultRadius) => system.Radii[i] > 0f ? system.Radii[i] : defaultRadius;
+
+        /// <summary>Fills the subset with the particles of <paramref name="system"/> that reach into <paramref name="bounds"/> grown by <paramref name="margin"/>.</summary>
+        void Inside(VerletParticleSystem system, float defaultRadius, in WorldBounds bounds, float margin)
+        {
+            m_Subset.Clear();
+            for (int j = 0; j < system.ParticleCount; j++)
+                if (Within(bounds, system.Origin + (double3)system.Positions[j], margin + Radius(system, j, defaultRadius))) m_Subset.Add(j);
+        }
+
+        static bool Within(in WorldBounds b, double3 p, double margin) =>
+            p.x >= b.Min.x - margin && p.y >= b.Min.y - margin && p.z >= b.Min.z - margin &&
+            p.x <= b.Max.x + margin && p.y <= b.Max.y + margin && p.z <= b.Max.z + margin;
+
+        public void Dispose()
+        {
+            foreach (var pair in m_Pairs) if (pair.Pairs.IsCreated) pair.Pairs.Dispose();
+            foreach (var pair in m_PairPool) if (pair.Pairs.IsCreated) pair.Pairs.Dispose();
+            m_Pairs.Clear();
+            m_PairPool.Clear();
+        }
+    }
+}
