@@ -51,7 +51,7 @@ namespace OpenPbd.IO.Json
         readonly ParticleConfig m_Config;
         readonly ConfigMessages m_Messages;
         readonly JsonObjectBuffer m_Particle, m_Stick;
-        readonly Dictionary<string, int> m_Ids = new Dictionary<string, int>();
+        readonly ParticleIdIndex m_Ids;
         readonly HashSet<int> m_Rejected = new HashSet<int>();
         List<PendingStick> m_Pending;
         bool m_ParticlesRead, m_ParticlesUnusable;
@@ -60,6 +60,7 @@ namespace OpenPbd.IO.Json
         {
             m_Config = config;
             m_Messages = messages;
+            m_Ids = new ParticleIdIndex(config.ParticleIds);
             m_Particle = new JsonObjectBuffer(ParticleKeys, messages);
             m_Stick = new JsonObjectBuffer(StickKeys, messages);
         }
@@ -67,7 +68,7 @@ namespace OpenPbd.IO.Json
         /// <summary>Reads the particles array (the cursor on its StartArray, left on its EndArray).</summary>
         public void ReadParticles(JsonCursor cursor, int line, int column)
         {
-            int index = m_Particle.ReadEach(cursor, "particles", "particle", (p, _) => ReadParticle(p), () => Reject(null));
+            int index = m_Particle.ReadEach(cursor, "particles", "particle", (p, _) => ReadParticle(p), () => { m_Ids.Add(null, m_Config.Particles.Count); Reject(null); });
             if (index == 0)
             {
                 // One error: the sticks cannot name anything, and are not each reported as naming an unknown id.
@@ -89,8 +90,8 @@ namespace OpenPbd.IO.Json
             var velocity = p.Vector("velocity", false, SimulationLimits.MaxSpeed) ?? float3.zero;
             bool isFixed = p.Bool("fixed") ?? false;
             if (mass.HasValue && SimulationLimits.MassError(mass.Value) is string massError) p.Error("mass", massError);
-            if (id != null && !m_Ids.TryAdd(id, m_Config.Particles.Count)) // one lookup for the usual, new id
-                p.Error("id", $"duplicate particle id \"{JsonCursor.Cut(id)}\" (first at particles[{m_Ids[id]}])");
+            int first = m_Ids.Add(id, m_Config.Particles.Count);
+            if (first >= 0) p.Error("id", $"duplicate particle id \"{JsonCursor.Cut(id)}\" (first at particles[{first}])");
             if (m_Messages.ErrorCount != errors || !position.HasValue) { Reject(id); return; }
             if (isFixed) m_Config.Pins.Add(new Pin { Particle = m_Config.Particles.Count, Anchor = position.Value });
             m_Config.ParticleIds.Add(id);
@@ -172,12 +173,12 @@ namespace OpenPbd.IO.Json
 
         int Resolve(in PendingStick p, string end, string id, int line, int column)
         {
-            if (!m_Ids.TryGetValue(id, out int index))
+            if (!m_Ids.TryGetIndex(id, out int index))
             {
                 m_Messages.Error(StickPath(p, end), line, column, $"unknown particle id \"{JsonCursor.Cut(id)}\"");
                 return -1;
             }
-            if (m_Rejected.Contains(index))
+            if (m_Rejected.Count != 0 && m_Rejected.Contains(index))
             {
                 m_Messages.Warning(StickPath(p, end), line, column, $"particle \"{JsonCursor.Cut(id)}\" was rejected (see particles[{index}]); the stick is skipped");
                 return -1;
