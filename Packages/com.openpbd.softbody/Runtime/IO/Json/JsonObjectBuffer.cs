@@ -36,8 +36,8 @@ namespace OpenPbd.IO.Json
 
         readonly string[] m_Keys;
         readonly Value[] m_Values;
-        readonly List<Value> m_Items = new List<Value>();
-        readonly List<Value> m_SubItems = new List<Value>();
+        Value[] m_Items = new Value[16], m_SubItems = new Value[16];
+        int m_ItemCount, m_SubItemCount;
         readonly ConfigMessages m_Messages;
         JsonCursor m_Cursor;
         ulong m_Seen;
@@ -74,8 +74,7 @@ namespace OpenPbd.IO.Json
             Line = cursor.Line;
             Column = cursor.Column;
             m_Seen = 0;
-            m_Items.Clear();
-            m_SubItems.Clear();
+            m_ItemCount = m_SubItemCount = 0;
             m_UnknownNames?.Clear();
         }
 
@@ -156,7 +155,7 @@ namespace OpenPbd.IO.Json
                 }
                 m_Seen |= 1UL << key;
                 m_Cursor.Read();
-                m_Values[key] = Scalar(m_Cursor, line, column);
+                Scalar(ref m_Values[key], m_Cursor, line, column);
                 return true;
             }
         }
@@ -179,18 +178,18 @@ namespace OpenPbd.IO.Json
                 case JsonToken.StartArray:
                 {
                     ref var v = ref m_Values[key];
-                    v.First = m_Items.Count;
+                    v.First = m_ItemCount;
                     v.AllNumbers = v.AllIntegers = true;
                     while (m_Cursor.Read() && m_Cursor.Token != JsonToken.EndArray)
                     {
-                        var item = Scalar(m_Cursor, m_Cursor.Line, m_Cursor.Column);
+                        ref var item = ref Add(ref m_Items, ref m_ItemCount);
+                        Scalar(ref item, m_Cursor, m_Cursor.Line, m_Cursor.Column);
                         if (m_Cursor.Token == JsonToken.StartArray) ReadSubArray(ref item);
                         else if (m_Cursor.Token == JsonToken.StartObject) m_Cursor.Skip(m_Messages);
                         v.AllNumbers &= item.IsNumber;
                         v.AllIntegers &= item.IsInteger;
-                        m_Items.Add(item);
                     }
-                    v.Count = m_Items.Count - v.First;
+                    v.Count = m_ItemCount - v.First;
                     break;
                 }
                 case JsonToken.StartObject:
@@ -201,22 +200,33 @@ namespace OpenPbd.IO.Json
 
         void ReadSubArray(ref Value item)
         {
-            item.First = m_SubItems.Count;
+            item.First = m_SubItemCount;
             item.AllNumbers = item.AllIntegers = true;
             while (m_Cursor.Read() && m_Cursor.Token != JsonToken.EndArray)
             {
-                var sub = Scalar(m_Cursor, m_Cursor.Line, m_Cursor.Column);
+                ref var sub = ref Add(ref m_SubItems, ref m_SubItemCount);
+                Scalar(ref sub, m_Cursor, m_Cursor.Line, m_Cursor.Column);
                 item.AllNumbers &= sub.IsNumber;
                 item.AllIntegers &= sub.IsInteger;
-                m_SubItems.Add(sub);
                 if (m_Cursor.Token == JsonToken.StartArray || m_Cursor.Token == JsonToken.StartObject) m_Cursor.Skip(m_Messages);
             }
-            item.Count = m_SubItems.Count - item.First;
+            item.Count = m_SubItemCount - item.First;
         }
 
-        static Value Scalar(JsonCursor cursor, int line, int column)
+        /// <summary>A new last value of <paramref name="values"/> (grown when full), written in place.</summary>
+        static ref Value Add(ref Value[] values, ref int count)
         {
-            var v = new Value { Token = cursor.Token, Line = line, Column = column };
+            if (count == values.Length) System.Array.Resize(ref values, 2 * count);
+            return ref values[count++];
+        }
+
+        /// <summary>Writes the scalar at the cursor into <paramref name="v"/> (a container: its token only).</summary>
+        static void Scalar(ref Value v, JsonCursor cursor, int line, int column)
+        {
+            v = default;
+            v.Token = cursor.Token;
+            v.Line = line;
+            v.Column = column;
             switch (cursor.Token)
             {
                 case JsonToken.Integer:
@@ -246,7 +256,6 @@ namespace OpenPbd.IO.Json
                     v.Bool = (bool)cursor.Value;
                     break;
             }
-            return v;
         }
 
         // ---- reading the buffered values, reporting each wrong or missing one where it is ----
@@ -266,43 +275,42 @@ namespace OpenPbd.IO.Json
         }
 
         /// <summary>The value of <paramref name="key"/> (valid when <see cref="Has"/>).</summary>
-        public Value this[string key] => m_Values[IndexOf(key)];
+        public ref readonly Value this[string key] => ref m_Values[IndexOf(key)];
 
-        public Value ArrayItem(in Value array, int i) => m_Items[array.First + i];
-        public Value SubItem(in Value item, int i) => m_SubItems[item.First + i];
+        public ref readonly Value ArrayItem(in Value array, int i) => ref m_Items[array.First + i];
+        public ref readonly Value SubItem(in Value item, int i) => ref m_SubItems[item.First + i];
 
         /// <summary>An error at the property <paramref name="key"/> when given, otherwise at the object.</summary>
         public void Error(string key, string message)
         {
-            if (key != null && Has(key)) { var v = this[key]; m_Messages.Error(PathOf(key), v.Line, v.Column, message); }
+            if (key != null && Has(key)) { ref readonly var v = ref this[key]; m_Messages.Error(PathOf(key), v.Line, v.Column, message); }
             else m_Messages.Error(Path, Line, Column, message);
         }
 
         public void Warning(string key, string message)
         {
-            if (key != null && Has(key)) { var v = this[key]; m_Messages.Warning(PathOf(key), v.Line, v.Column, message); }
+            if (key != null && Has(key)) { ref readonly var v = ref this[key]; m_Messages.Warning(PathOf(key), v.Line, v.Column, message); }
             else m_Messages.Warning(Path, Line, Column, message);
         }
 
         /// <summary>An error at item <paramref name="i"/> of the array <paramref name="key"/>.</summary>
         public void ItemError(string key, int i, string message)
         {
-            var item = ArrayItem(this[key], i);
+            ref readonly var item = ref ArrayItem(this[key], i);
             m_Messages.Error(PathOf(key) + "[" + i.ToString(CultureInfo.InvariantCulture) + "]", item.Line, item.Column, message);
         }
 
-        bool Get(string key, bool required, out Value v)
+        /// <summary>The given value of <paramref name="key"/>, or (reporting it when required) a null value when not given.</summary>
+        ref readonly Value Get(string key, bool required)
         {
             int i = IndexOf(key);
-            if ((m_Seen & (1UL << i)) == 0 || m_Values[i].Token == JsonToken.Null)
-            {
-                if (required) Error(null, $"missing required \"{key}\"");
-                v = default;
-                return false;
-            }
-            v = m_Values[i];
-            return true;
+            if ((m_Seen & (1UL << i)) != 0 && m_Values[i].Token != JsonToken.Null) return ref m_Values[i];
+            if (required) Error(null, $"missing required \"{key}\"");
+            return ref s_Missing;
         }
+
+        /// <summary>What <see cref="Get"/> gives for a key not given (token None).</summary>
+        static readonly Value s_Missing = default;
 
         public static string Describe(in Value v) => JsonCursor.Describe(v.Token, v.Text);
 
@@ -317,7 +325,8 @@ namespace OpenPbd.IO.Json
 
         public float? Float(string key)
         {
-            if (!Get(key, false, out var v)) return null;
+            ref readonly var v = ref Get(key, false);
+            if (v.Token == JsonToken.None) return null;
             if (!v.IsNumber) { Error(key, $"{key} must be a number, got {Describe(v)}"); return null; }
             float f = (float)v.Number;
             if (!math.isfinite(f)) { Error(key, NotFinite(key, v)); return null; }
@@ -326,7 +335,8 @@ namespace OpenPbd.IO.Json
 
         public int? Int(string key, bool required = false)
         {
-            if (!Get(key, required, out var v)) return null;
+            ref readonly var v = ref Get(key, required);
+            if (v.Token == JsonToken.None) return null;
             if (v.Token != JsonToken.Integer) { Error(key, $"{key} must be an integer, got {Describe(v)}"); return null; }
             if (v.IntegerOverflows || v.Integer < int.MinValue || v.Integer > int.MaxValue) { Error(key, $"{key} is out of range: {NumberText(v)}"); return null; }
             return (int)v.Integer;
@@ -334,14 +344,16 @@ namespace OpenPbd.IO.Json
 
         public bool? Bool(string key)
         {
-            if (!Get(key, false, out var v)) return null;
+            ref readonly var v = ref Get(key, false);
+            if (v.Token == JsonToken.None) return null;
             if (v.Token != JsonToken.Boolean) { Error(key, $"{key} must be true or false, got {Describe(v)}"); return null; }
             return v.Bool;
         }
 
         public string String(string key, bool required)
         {
-            if (!Get(key, required, out var v)) return null;
+            ref readonly var v = ref Get(key, required);
+            if (v.Token == JsonToken.None) return null;
             if (v.Token != JsonToken.String) { Error(key, $"{key} must be a string, got {Describe(v)}"); return null; }
             return v.Text;
         }
@@ -349,19 +361,21 @@ namespace OpenPbd.IO.Json
         /// <summary>Whether <paramref name="key"/> is an array (reporting it when given and not one).</summary>
         public bool Array(string key, bool required, out Value array)
         {
-            if (!Get(key, required, out array)) return false;
+            array = Get(key, required);
+            if (array.Token == JsonToken.None) return false;
             if (array.Token != JsonToken.StartArray) { Error(key, $"{key} must be an array, got {Describe(array)}"); return false; }
             return true;
         }
 
         public float3? Vector(string key, bool required = false, float limit = float.MaxValue)
         {
-            if (!Get(key, required, out var a)) return null;
+            ref readonly var a = ref Get(key, required);
+            if (a.Token == JsonToken.None) return null;
             if (a.Token != JsonToken.StartArray || a.Count != 3) { Error(key, $"{key} must be an array of 3 numbers, got {Describe(a)}"); return null; }
             var r = new float3();
             for (int i = 0; i < 3; i++)
             {
-                var x = ArrayItem(a, i);
+                ref readonly var x = ref ArrayItem(a, i);
                 if (!x.IsNumber) { ItemError(key, i, $"{key}[{i}] must be a number, got {Describe(x)}"); return null; }
                 float f = (float)x.Number;
                 if (!math.isfinite(f)) { ItemError(key, i, NotFinite($"{key}[{i}]", x)); return null; }
@@ -378,7 +392,8 @@ namespace OpenPbd.IO.Json
         /// <summary>A particle id: a string, or an integer written as its decimal text.</summary>
         public string Id(string key)
         {
-            if (!Get(key, true, out var v)) return null;
+            ref readonly var v = ref Get(key, true);
+            if (v.Token == JsonToken.None) return null;
             if (v.Token == JsonToken.String) return v.Text;
             if (v.Token == JsonToken.Integer) return NumberText(v);
             Error(key, $"{key} must be a string, got {Describe(v)}");
