@@ -28,7 +28,8 @@ namespace OpenPbd.IO
 
         /// <summary>
         /// Reads <paramref name="path"/>; a JBeam body is assembled with <paramref name="options"/> (null: BeamNG's
-        /// defaults; ignored for JSON). A JSON file's read reports (bytes read, file size) to <paramref name="progress"/>.
+        /// defaults; ignored for JSON). A JSON file's read reports (bytes read, file size) to <paramref name="progress"/>, a
+        /// JBeam read (bytes of the .jbeam files parsed, their total) after each file.
         /// </summary>
         public static BodyReadResult ReadPath(string path, JBeamAssemblyOptions options = null, Action<long, long> progress = null)
         {
@@ -39,7 +40,7 @@ namespace OpenPbd.IO
                 missing.Errors.Add(new ConfigMessage(path, 0, 0, "no such file or folder"));
                 return missing;
             }
-            return FromJBeam(JBeamLoader.LoadPath(path, options), path);
+            return FromJBeam(JBeamLoader.LoadPath(path, options, progress), path);
         }
 
         public static BodyReadResult ReadText(string text, string source, BodyFormat format, JBeamAssemblyOptions options = null) =>

@@ -18,10 +18,11 @@ namespace OpenPbd.JBeam
         /// A .jbeam file, or a vehicle folder: every .jbeam file under it (subfolders that cannot be read are skipped; symbolic links and junctions, to files or folders, are not followed). A folder without .jbeam files is an error saying
         /// what it holds; its .json files (BeamNG's info and materials files, or particle configurations) are not read, with
         /// a warning; its .pc configurations are listed in <see cref="JBeamModel.ConfigurationFiles"/>, not applied.
+        /// <paramref name="progress"/>, when given, is called as in <see cref="LoadFiles(IEnumerable{string}, JBeamAssemblyOptions, Action{long, long})"/>.
         /// </summary>
-        public static JBeamLoadResult LoadPath(string path, JBeamAssemblyOptions options = null)
+        public static JBeamLoadResult LoadPath(string path, JBeamAssemblyOptions options = null, Action<long, long> progress = null)
         {
-            if (!Directory.Exists(path)) return LoadFiles(new[] { path }, options);
+            if (!Directory.Exists(path)) return LoadFiles(new[] { path }, options, progress);
             // One walk: subfolders that cannot be read are skipped (not the whole folder), and symbolic links and junctions
             // are not followed (a link back up would repeat every part ~40 times).
             string[] all;
@@ -47,7 +48,7 @@ namespace OpenPbd.JBeam
                 empty.Errors.Add(new ConfigMessage(path, 0, 0, $"folder holds no .jbeam files (a folder is read as a JBeam vehicle folder: every .jbeam file under it); {found}{hint}"));
                 return empty;
             }
-            var result = LoadFiles(jbeams, options);
+            var result = LoadFiles(jbeams, options, progress);
             result.Model.ConfigurationFiles.AddRange(configs);
             if (jsons.Length > 0)
                 result.Warnings.Add(new ConfigMessage(path, 0, 0, $"{Count(jsons.Length, ".json file")} not read ({string.Join(", ", jsons.Take(5).Select(Path.GetFileName))}{(jsons.Length > 5 ? ", ..." : "")}): " +
@@ -66,22 +67,46 @@ namespace OpenPbd.JBeam
 
         public static JBeamLoadResult LoadFiles(IEnumerable<string> paths) => LoadFiles(paths, null);
 
-        public static JBeamLoadResult LoadFiles(IEnumerable<string> paths, JBeamAssemblyOptions options)
+        /// <summary>
+        /// Loads the files at <paramref name="paths"/>. <paramref name="progress"/>, when given, is called once per file,
+        /// after it is parsed, with the bytes of the files parsed so far and of all of them (the last call gives the total
+        /// twice; a file that cannot be read counts as parsed).
+        /// </summary>
+        public static JBeamLoadResult LoadFiles(IEnumerable<string> paths, JBeamAssemblyOptions options, Action<long, long> progress = null)
         {
-            var sources = new List<KeyValuePair<string, string>>();
             var unreadable = new List<ConfigMessage>();
-            foreach (var path in paths)
-            {
-                try { sources.Add(new KeyValuePair<string, string>(path, File.ReadAllText(path))); }
-                catch (Exception e) when (e is IOException || e is UnauthorizedAccessException)
-                {
-                    unreadable.Add(new ConfigMessage(path, 0, 0, "cannot read file: " + e.Message));
-                }
-            }
-            var result = Load(sources, options);
+            var result = Load(Read(paths.ToArray(), unreadable, progress), options);
             result.Errors.InsertRange(0, unreadable);
             result.SortMessages();
             return result;
+        }
+
+        /// <summary>The texts of <paramref name="paths"/>, each read when the previous one has been parsed, which is when it reports progress.</summary>
+        static IEnumerable<KeyValuePair<string, string>> Read(string[] paths, List<ConfigMessage> unreadable, Action<long, long> progress)
+        {
+            var sizes = new long[paths.Length];
+            long total = 0, done = 0;
+            if (progress != null)
+                for (int i = 0; i < paths.Length; i++)
+                    total += sizes[i] = Size(paths[i]);
+            for (int i = 0; i < paths.Length; i++)
+            {
+                string text = null;
+                try { text = File.ReadAllText(paths[i]); }
+                catch (Exception e) when (e is IOException || e is UnauthorizedAccessException)
+                {
+                    unreadable.Add(new ConfigMessage(paths[i], 0, 0, "cannot read file: " + e.Message));
+                }
+                if (text != null) yield return new KeyValuePair<string, string>(paths[i], text);
+                done += sizes[i];
+                progress?.Invoke(done, total);
+            }
+        }
+
+        static long Size(string path)
+        {
+            try { return new FileInfo(path).Length; }
+            catch (Exception e) when (e is IOException || e is UnauthorizedAccessException) { return 0; }
         }
 
         /// <summary>Loads texts given as (source name, text).</summary>
