@@ -114,6 +114,24 @@ public class BadInputTests
     }
 
     [Test]
+    public void AFlagGivenTwiceIsAsGivenOnceAsARepeatedOptionKeepsItsLastValue()
+    {
+        string file = Write(Pair);
+        try
+        {
+            var (onceCode, once, onceErrors) = Run("inspect", file, "--json");
+            Assert.That(onceCode, Is.EqualTo(0), onceErrors);
+            var (code, output, errors) = Run("inspect", file, "--json", "--json");
+            Assert.That(code, Is.EqualTo(0), errors);
+            Assert.That(output, Is.EqualTo(once));
+            var (unknownCode, _, unknownErrors) = Run("inspect", file, "--jsn");
+            Assert.That(unknownCode, Is.EqualTo(2));
+            StringAssert.Contains("unknown option --jsn", unknownErrors);
+        }
+        finally { File.Delete(file); }
+    }
+
+    [Test]
     public void TheSolverSectionOfAFileIsHeldToTheLimitsToo()
     {
         string file = Write(Pair.Replace("\"version\": 1,", "\"version\": 1, \"solver\": {\"substeps\": 100000000},"));

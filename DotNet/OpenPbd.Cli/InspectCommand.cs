@@ -19,9 +19,8 @@ namespace OpenPbd.Cli
     {
         public static int Run(IEnumerable<string> args)
         {
-            var list = args.ToList();
-            bool json = list.Remove("--json");
-            var o = new Options(list, AssemblyArguments.Names);
+            var o = new Options(args, new[] { "json" }, AssemblyArguments.Names);
+            bool json = o.Flag("json");
             if (o.Positional.Count != 1) throw new UsageException("inspect takes one file or folder");
             var body = AssemblyArguments.Read(o.Positional[0], o);
             var model = body.JBeamModel;

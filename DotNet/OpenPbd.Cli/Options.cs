@@ -5,16 +5,22 @@ using System.Globalization;
 namespace OpenPbd.Cli
 {
     /// <summary>
-    /// Positional arguments and --name value options; a bad or unknown option is a UsageException. An option given twice
-    /// keeps its last value (<see cref="String"/>); <see cref="All"/> gives every value of a repeatable one (--slot).
+    /// Positional arguments, --name value options and --flag flags; a bad or unknown option is a UsageException. An option
+    /// given twice keeps its last value (<see cref="String"/>), and a flag given twice is as given once: repeating either is
+    /// accepted; <see cref="All"/> gives every value of a repeatable option (--slot).
     /// </summary>
     sealed class Options
     {
         readonly Dictionary<string, string> m_Values = new Dictionary<string, string>();
         readonly Dictionary<string, List<string>> m_All = new Dictionary<string, List<string>>();
+        readonly HashSet<string> m_Flags = new HashSet<string>();
         public readonly List<string> Positional = new List<string>();
 
-        public Options(IEnumerable<string> args, params string[] known)
+        /// <summary>Reads <paramref name="args"/>, which may hold the options <paramref name="known"/> (each with a value) and no flags.</summary>
+        public Options(IEnumerable<string> args, params string[] known) : this(args, new string[0], known) { }
+
+        /// <summary>Reads <paramref name="args"/>, which may hold the flags <paramref name="flags"/> (without a value) and the options <paramref name="known"/>.</summary>
+        public Options(IEnumerable<string> args, string[] flags, params string[] known)
         {
             using var e = args.GetEnumerator();
             while (e.MoveNext())
@@ -22,6 +28,7 @@ namespace OpenPbd.Cli
                 var a = e.Current;
                 if (!a.StartsWith("--")) { Positional.Add(a); continue; }
                 var name = a.Substring(2);
+                if (Array.IndexOf(flags, name) >= 0) { m_Flags.Add(name); continue; }
                 if (Array.IndexOf(known, name) < 0) throw new UsageException($"unknown option {a}");
                 if (!e.MoveNext()) throw new UsageException($"{a} needs a value");
                 m_Values[name] = e.Current;
@@ -32,6 +39,9 @@ namespace OpenPbd.Cli
 
         /// <summary>Every value given for --<paramref name="name"/>, in order (empty when not given).</summary>
         public IReadOnlyList<string> All(string name) => m_All.TryGetValue(name, out var v) ? v : (IReadOnlyList<string>)new string[0];
+
+        /// <summary>Whether the flag --<paramref name="name"/> was given (once or more).</summary>
+        public bool Flag(string name) => m_Flags.Contains(name);
 
         public string String(string name) => m_Values.TryGetValue(name, out var v) ? v : null;
 

@@ -25,10 +25,9 @@ namespace OpenPbd.Cli.Report
 
         public static int Run(IEnumerable<string> args)
         {
-            var list = args.ToList();
-            bool quick = list.Remove("--quick");
-            bool docs = list.Remove("--docs");
-            var o = new Options(list, "out");
+            var o = new Options(args, new[] { "quick", "docs" }, "out");
+            bool quick = o.Flag("quick");
+            bool docs = o.Flag("docs");
             if (o.Positional.Count > 0) throw new UsageException($"bench report takes no file, got '{o.Positional[0]}'");
             string dir = o.String("out") ?? "bench-report";
             if (File.Exists(dir)) throw new UsageException($"--out {dir} is a file: give a folder");
