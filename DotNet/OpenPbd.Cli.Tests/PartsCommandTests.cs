@@ -149,6 +149,32 @@ public class PartsCommandTests
     }
 
     [Test]
+    public void TheReportRecordsTheAssemblyOptionsGiven()
+    {
+        var car = Write("car.jbeam", Car());
+        var pc = Write("sport.pc", "{\"format\": 2, \"model\": \"car\", \"parts\": {\"wheel\": \"wheel_alloy\"}, \"vars\": {}}");
+        var report = Path.Combine(m_Dir, "report.json");
+        var (code, _, errors) = Run("simulate", car, "--frames", "1", "--report", report, "--part", "car", "--config", pc, "--slot", "mod=spoiler", "--slot", "wheel=wheel_steel");
+        Assert.That(code, Is.EqualTo(0), errors);
+        using (var doc = JsonDocument.Parse(File.ReadAllText(report)))
+        {
+            var settings = doc.RootElement.GetProperty("settings");
+            Assert.That(settings.GetProperty("part").GetString(), Is.EqualTo("car"));
+            Assert.That(settings.GetProperty("config").GetString(), Is.EqualTo(pc));
+            Assert.That(settings.GetProperty("slot").EnumerateArray().Select(e => e.GetString()), Is.EqualTo(new[] { "mod=spoiler", "wheel=wheel_steel" }));
+        }
+        (code, _, errors) = Run("simulate", car, "--frames", "1", "--report", report);
+        Assert.That(code, Is.EqualTo(0), errors);
+        using (var doc = JsonDocument.Parse(File.ReadAllText(report)))
+        {
+            var settings = doc.RootElement.GetProperty("settings");
+            foreach (var key in new[] { "part", "config", "slot" })
+                Assert.That(settings.TryGetProperty(key, out _), Is.False, key + " only when given");
+            Assert.That(settings.GetProperty("frames").GetInt32(), Is.EqualTo(1));
+        }
+    }
+
+    [Test]
     public void BadPartsOptionsAreMessagesOrUsageErrors()
     {
         var car = Write("car.jbeam", Car());

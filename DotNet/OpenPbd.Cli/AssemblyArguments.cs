@@ -1,5 +1,6 @@
 using System.Collections.Generic;
 using System.Linq;
+using System.Text.Json;
 using OpenPbd.IO;
 using OpenPbd.JBeam;
 
@@ -48,6 +49,17 @@ namespace OpenPbd.Cli
             body.Warnings.InsertRange(0, warnings);
             body.Errors.InsertRange(0, errors);
             return body;
+        }
+
+        /// <summary>Writes the assembly options given in <paramref name="o"/> into the open object: "part" and "config" as strings, "slot" as every SLOT=PART in order.</summary>
+        public static void Write(Utf8JsonWriter json, Options o)
+        {
+            if (o.String("part") is string part) json.WriteString("part", part);
+            if (o.String("config") is string config) json.WriteString("config", config);
+            if (o.All("slot").Count == 0) return;
+            json.WriteStartArray("slot");
+            foreach (var s in o.All("slot")) json.WriteStringValue(s);
+            json.WriteEndArray();
         }
 
         public static string[] With(params string[] names) => names.Concat(Names).ToArray();

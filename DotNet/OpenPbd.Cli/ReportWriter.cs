@@ -9,7 +9,8 @@ using OpenPbd.Solver;
 namespace OpenPbd.Cli
 {
     /// <summary>
-    /// The --report file: {"file", "settings", "frames": [{"frame", "time", "velocityTime", "kinetic", "gravitational",
+    /// The --report file: {"file", "settings" (the solver's, the run's frames and every, and the JBeam assembly options
+    /// part, config and slot when given), "frames": [{"frame", "time", "velocityTime", "kinetic", "gravitational",
     /// "elastic", "maxStrain", "particles": [{"id", "position", "velocity"}]}]}, written as the run goes. "position" is at
     /// "time"; "velocity" is the Verlet velocity (x - x_prev) / h, the mean over the last substep h, which is the velocity
     /// at "velocityTime" = time - h / 2 (frame 0: the configured velocity, at time 0). Values JSON cannot hold are null.
@@ -19,7 +20,7 @@ namespace OpenPbd.Cli
         readonly FileStream m_Stream;
         readonly Utf8JsonWriter m_Json;
 
-        public ReportWriter(string path, string file, SolverSettings s, int frames, int every)
+        public ReportWriter(string path, string file, SolverSettings s, int frames, int every, Options assembly)
         {
             m_Stream = File.Create(path);
             m_Json = new Utf8JsonWriter(m_Stream, new JsonWriterOptions { Indented = false });
@@ -35,6 +36,7 @@ namespace OpenPbd.Cli
             m_Json.WriteString("mode", s.Mode == SolverMode.Colored ? "colored" : "sequential");
             m_Json.WriteNumber("frames", frames);
             m_Json.WriteNumber("every", every);
+            AssemblyArguments.Write(m_Json, assembly);
             m_Json.WriteEndObject();
             m_Json.WriteStartArray("frames");
         }

@@ -54,7 +54,7 @@ namespace OpenPbd.Cli
                 return 1;
             }
             using var sim = created;
-            using var report = o.String("report") is string path ? new ReportWriter(CheckReportPath(path), file, settings, frames, every) : null;
+            using var report = o.String("report") is string path ? new ReportWriter(CheckReportPath(path), file, settings, frames, every, o) : null;
             var start = Energy.Measure(sim.System, settings.Gravity, sim.PreviousSubstep);
             report?.Frame(sim, config.ParticleIds, start);
             var film = FilmstripWriter.FromOptions(o, frames, body);
