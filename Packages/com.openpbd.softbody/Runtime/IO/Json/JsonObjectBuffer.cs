@@ -55,6 +55,9 @@ namespace OpenPbd.IO.Json
 
         public ConfigMessages Messages => m_Messages;
 
+        /// <summary>The keys the object gave, bit i for key i (a null value included).</summary>
+        public ulong Given => m_Seen;
+
         /// <summary>Line and column of the object (just after its "{").</summary>
         public int Line { get; private set; }
         public int Column { get; private set; }

@@ -33,6 +33,9 @@ namespace OpenPbd.IO.Json
         static readonly string[] ParticleKeys = { "id", "position", "mass", "fixed", "velocity", "radius" };
         static readonly string[] StickKeys = { "a", "b", "compliance", "stiffness", "damping", "restLength", "kind" };
 
+        /// <summary>The <see cref="JsonObjectBuffer.Given"/> of a stick that gives only its ends, the usual one: nothing else to read.</summary>
+        const ulong EndsOnly = 0b11;
+
         /// <summary>The property names of particles and sticks.</summary>
         public static readonly string[] Keys = { "id", "position", "mass", "fixed", "velocity", "radius", "a", "b", "compliance", "stiffness", "damping", "restLength", "kind" };
 
@@ -114,11 +117,16 @@ namespace OpenPbd.IO.Json
         {
             int errors = m_Messages.ErrorCount;
             string a = s.Id("a"), b = s.Id("b");
-            var compliance = s.Float("compliance");
-            var stiffness = s.Float("stiffness");
-            var damping = s.Float("damping");
-            var rest = s.Float("restLength");
-            var kind = ConfigSections.ReadKind(s);
+            float? compliance = null, stiffness = null, damping = null, rest = null;
+            StickKind? kind = null;
+            if (s.Given != EndsOnly)
+            {
+                compliance = s.Float("compliance");
+                stiffness = s.Float("stiffness");
+                damping = s.Float("damping");
+                rest = s.Float("restLength");
+                kind = ConfigSections.ReadKind(s);
+            }
             if (compliance.HasValue && stiffness.HasValue) s.Warning("stiffness", "both compliance and stiffness: compliance (XPBD) wins, stiffness is ignored");
             if (rest.HasValue && !(rest.Value >= 0f)) s.Error("restLength", $"restLength must be >= 0, got {rest.Value}");
             else if (rest.HasValue && rest.Value > SimulationLimits.MaxRestLength)
@@ -136,10 +144,12 @@ namespace OpenPbd.IO.Json
                 Damping = damping ?? float.NaN,
                 Kind = kind ?? NoKind,
             };
+            ref readonly var atA = ref s["a"];
+            ref readonly var atB = ref s["b"];
             var pending = new PendingStick
             {
                 Stick = stick, HasRestLength = rest.HasValue, A = a, B = b, Index = index, Line = s.Line, Column = s.Column,
-                LineA = s["a"].Line, ColumnA = s["a"].Column, LineB = s["b"].Line, ColumnB = s["b"].Column,
+                LineA = atA.Line, ColumnA = atA.Column, LineB = atB.Line, ColumnB = atB.Column,
             };
             if (m_ParticlesRead) Add(pending);
             else (m_Pending ??= new List<PendingStick>()).Add(pending);
