@@ -104,11 +104,14 @@ namespace OpenPbd.IO.Json
         /// <summary>Moves to the next token that is not a comment; false at the end of the text after the root value.</summary>
         public bool Read()
         {
-            bool more;
+            var token = JsonToken.None;
             try
             {
-                do more = m_Reader.Read();
-                while (more && m_Reader.TokenType == JsonToken.Comment && (m_SawComment = true));
+                while (m_Reader.Read() && (token = m_Reader.TokenType) == JsonToken.Comment)
+                {
+                    m_SawComment = true;
+                    token = JsonToken.None;
+                }
             }
             catch (JsonReaderException e)
             {
@@ -116,19 +119,20 @@ namespace OpenPbd.IO.Json
                 string what = e.Message.Contains("MaxDepth") ? $"nested deeper than {MaxDepth} levels" : FirstSentence(e.Message);
                 throw new JsonSyntaxException(e.Path ?? "", e.LineNumber, e.LinePosition, "invalid JSON: " + what);
             }
-            m_Token = more ? m_Reader.TokenType : JsonToken.None;
-            // Newtonsoft also reads JavaScript that is not JSON: a constructor "new Date(1)", "undefined".
-            if (m_Token == JsonToken.StartConstructor || m_Token == JsonToken.EndConstructor)
-                throw new JsonSyntaxException(Path, m_Reader.LineNumber, m_Reader.LinePosition, "invalid JSON: a constructor (new Name(...)) is JavaScript, not JSON");
-            if (m_Token == JsonToken.Undefined)
-                throw new JsonSyntaxException(Path, m_Reader.LineNumber, m_Reader.LinePosition, "invalid JSON: undefined is JavaScript, not JSON (use null or leave the property out)");
-            m_Value = more ? m_Reader.Value : null;
-            if (!more)
+            m_Token = token;
+            if (token == JsonToken.None)
             {
+                m_Value = null;
                 if (m_Depth > 0) throw Truncated(null);
                 m_Text.Finish();
                 return false;
             }
+            // Newtonsoft also reads JavaScript that is not JSON: a constructor "new Date(1)", "undefined".
+            if (token == JsonToken.StartConstructor || token == JsonToken.EndConstructor)
+                throw new JsonSyntaxException(Path, m_Reader.LineNumber, m_Reader.LinePosition, "invalid JSON: a constructor (new Name(...)) is JavaScript, not JSON");
+            if (token == JsonToken.Undefined)
+                throw new JsonSyntaxException(Path, m_Reader.LineNumber, m_Reader.LinePosition, "invalid JSON: undefined is JavaScript, not JSON (use null or leave the property out)");
+            m_Value = m_Reader.Value;
             Track();
             return true;
         }
