@@ -24,6 +24,16 @@ namespace Unity.Jobs
         internal int[] FieldIndices = new int[4];
         internal int AccessCount;
 
+        // While the record is in a window that JobGraph executes (one kick), see JobGraph.
+        internal int WindowIndex;
+        internal int Units;               // units of work this kick
+        internal int UnitsClaimed;        // handed out (under JobGraph's lock)
+        internal int UnitsLeft;           // not yet finished (Interlocked)
+        internal int PendingDependencies; // dependencies in the window not yet executed (under JobGraph's lock)
+        internal JobRecord[] Dependents = new JobRecord[2];
+        internal int DependentCount;
+        internal Exception JobError;      // the first exception the job threw, logged (or rethrown for Run) on the main thread
+
         internal abstract string Name { get; }
         internal abstract JobField[] Fields { get; }
 
@@ -32,6 +42,21 @@ namespace Unity.Jobs
 
         /// <summary>Runs the job's work (on the thread that completes it; parallel-for batches also on the workers).</summary>
         internal abstract void Execute();
+
+        /// <summary>
+        /// The units of work any thread may take when the job runs in a dependency graph (<see cref="JobGraph"/>): 1 for
+        /// an IJob or IJobFor.Schedule, the batch count of a parallel job, 0 for a record with no work.
+        /// </summary>
+        internal virtual int UnitCount => 1;
+
+        /// <summary>Runs unit <paramref name="unit"/> of <see cref="UnitCount"/> (the whole job for a one-unit record).</summary>
+        internal virtual void ExecuteUnit(int unit) => Execute();
+
+        internal void AddDependent(JobRecord dependent)
+        {
+            if (DependentCount == Dependents.Length) Array.Resize(ref Dependents, DependentCount * 2);
+            Dependents[DependentCount++] = dependent;
+        }
 
         /// <summary>Calls <see cref="RegisterAccess"/> for every container field of the job data.</summary>
         internal virtual void RegisterFields() { }
@@ -132,6 +157,7 @@ namespace Unity.Jobs
         internal override string Name => "CombineDependencies";
         internal override JobField[] Fields => Array.Empty<JobField>();
         internal override void Execute() { }
+        internal override int UnitCount => 0;
         internal override void ReturnToPool() => s_Pool.Push(this);
     }
 }

@@ -48,6 +48,10 @@ namespace Unity.Jobs
             if (batches > 0) JobWorkers.Run(this, batches);
         }
 
+        internal override int UnitCount => Parallel ? (Length + BatchSize - 1) / BatchSize : 1;
+
+        internal override void ExecuteUnit(int unit) => ExecuteBatch(Parallel ? unit : -1);
+
         /// <summary>Runs batch <paramref name="batch"/> (-1: all of [0, Length) unrestricted) on its own copy of the job data.</summary>
         public abstract void ExecuteBatch(int batch);
 

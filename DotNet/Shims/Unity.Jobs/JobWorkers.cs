@@ -11,9 +11,11 @@ namespace Unity.Jobs
     }
 
     /// <summary>
-    /// Harness-only: Unity's worker threads (<see cref="JobsUtility.JobWorkerCount"/> of them, started on first use).
-    /// A parallel job's batches are taken in turn by the completing thread and up to JobWorkerCount workers; the call
-    /// returns when all are done. Nothing is allocated per job.
+    /// Harness-only: Unity's worker threads (<see cref="JobsUtility.JobWorkerCount"/> of them, started on first use; a
+    /// worker is always "inside a job", so Schedule and Complete throw there). Either a parallel job's batches are taken in
+    /// turn by the completing thread and up to JobWorkerCount workers (<see cref="Run"/>), or the kicking thread and the
+    /// workers execute a window of jobs as a dependency graph (<see cref="RunGraph"/>); either call returns when every woken
+    /// worker is idle again. Nothing is allocated per job.
     /// </summary>
     static class JobWorkers
     {
@@ -23,6 +25,20 @@ namespace Unity.Jobs
         static IBatchedJob s_Job;
         static int s_NextBatch, s_BatchCount, s_Active;
         static Exception s_Error;
+        static bool s_Graph;
+
+        /// <summary>Wakes <paramref name="workers"/> workers to run <see cref="JobGraph.Drain"/> with the calling thread; returns once all left it.</summary>
+        internal static void RunGraph(int workers)
+        {
+            EnsureThreads();
+            s_Graph = true;
+            s_Active = workers;
+            s_Done.Reset();
+            s_Wake.Release(workers);
+            JobGraph.Drain();
+            s_Done.Wait();
+            s_Graph = false;
+        }
 
         internal static void Run(IBatchedJob job, int batches)
         {
@@ -70,10 +86,12 @@ namespace Unity.Jobs
 
         static void Work()
         {
+            JobScheduler.t_InJob = true;
             while (true)
             {
                 s_Wake.Wait();
-                Drain();
+                if (s_Graph) JobGraph.Drain();
+                else Drain();
                 if (Interlocked.Decrement(ref s_Active) == 0) s_Done.Set();
             }
         }

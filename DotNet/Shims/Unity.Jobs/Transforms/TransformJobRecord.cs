@@ -12,6 +12,8 @@ namespace Unity.Jobs
         bool WritesTransforms { get; }
         bool Fences(Transform root);
         void CompleteFence();
+        /// <summary>Whether this job and <paramref name="other"/> use a common hierarchy and one of them writes it.</summary>
+        bool Overlaps(ITransformFence other);
     }
 
     /// <summary>
@@ -37,6 +39,7 @@ namespace Unity.Jobs
 
         internal static JobHandle Schedule(ref T data, TransformAccessArray transforms, bool readOnly, int batchSize, JobHandle dependsOn, bool isRun)
         {
+            JobScheduler.CheckMainThread(); // before the pool: it is the main thread's
             TransformArrayData array = transforms.GetTransformAccessArrayForSchedule();
             var record = s_Pool.Count > 0 ? s_Pool.Pop() : new TransformJobRecord<T>();
             record.Data = data;
@@ -151,6 +154,14 @@ namespace Unity.Jobs
             else JobWorkers.Run(this, m_BatchCount);
         }
 
+        internal override int UnitCount => IsRun ? (m_BatchCount > 0 ? 1 : 0) : m_BatchCount;
+
+        internal override void ExecuteUnit(int unit)
+        {
+            if (IsRun) for (int b = 0; b < m_BatchCount; b++) ExecuteBatch(b);
+            else ExecuteBatch(unit);
+        }
+
         /// <summary>Runs batch <paramref name="batch"/> on its own copy of the job data, each Execute restricted to its index.</summary>
         public void ExecuteBatch(int batch)
         {
@@ -171,6 +182,13 @@ namespace Unity.Jobs
         public bool Fences(Transform root)
         {
             for (int r = 0; r < m_RootCount; r++) if (ReferenceEquals(m_Roots[r], root)) return true;
+            return false;
+        }
+
+        public bool Overlaps(ITransformFence other)
+        {
+            if (!WritesTransforms && !other.WritesTransforms) return false;
+            for (int r = 0; r < m_RootCount; r++) if (other.Fences(m_Roots[r])) return true;
             return false;
         }
 
