@@ -18,7 +18,7 @@ namespace Unity.Jobs
 
         public void Complete() => JobScheduler.Complete(this);
 
-        /// <summary>Starts every scheduled job (here: runs them in order on the calling thread and the workers).</summary>
+        /// <summary>Starts every scheduled job (here: runs them, independent ones at once, on the calling thread and the workers, and returns when all ran; see JobScheduler).</summary>
         public static void ScheduleBatchedJobs() => JobScheduler.ExecuteThrough(long.MaxValue);
 
         public static void CompleteAll(ref JobHandle job0, ref JobHandle job1)

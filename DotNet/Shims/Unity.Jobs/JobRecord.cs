@@ -40,7 +40,7 @@ namespace Unity.Jobs
         /// <summary>Why the job type cannot be scheduled (a reference-type field), or null.</summary>
         internal virtual string TypeError => null;
 
-        /// <summary>Runs the job's work (on the thread that completes it; parallel-for batches also on the workers).</summary>
+        /// <summary>Runs the job's work when its window cannot overlap (on the kicking thread; parallel-for batches also on the workers); a graph run uses <see cref="ExecuteUnit"/>.</summary>
         internal abstract void Execute();
 
         /// <summary>
