@@ -85,7 +85,11 @@ namespace OpenPbd.Cli
             }
             if (plot != null)
             {
-                ScalingPlot.Draw(rows).Save(plot);
+                var points = new List<Report.KernelPoint>();
+                foreach (var r in rows)
+                    foreach (var (kernel, ns) in new[] { ("sequential", r.seq), ("colored x1", r.one), ("colored all", r.all) })
+                        points.Add(new Report.KernelPoint { Kernel = kernel, Sticks = r.sticks, NsPerProjection = ns, MsPerSweep = ns * r.sticks / 1e6 });
+                Report.BenchPlots.CostAgainstSize(points, plot);
                 Console.WriteLine($"wrote {plot}");
             }
         }

@@ -88,6 +88,7 @@ namespace OpenPbd.Cli
             while (clock.Elapsed.TotalSeconds < seconds / 10) { PlayerLoop.RunFrame(); frames++; }
             frames = Math.Max(1, frames * 2);
             var samples = new double[5];
+            long allocated = GC.GetTotalAllocatedBytes(false);
             for (int s = 0; s < samples.Length; s++)
             {
                 clock.Restart();
@@ -95,6 +96,8 @@ namespace OpenPbd.Cli
                 samples[s] = clock.Elapsed.TotalMilliseconds / frames;
             }
             Array.Sort(samples);
+            if (Environment.GetEnvironmentVariable("OPENPBD_BENCH_SAMPLES") == "1")
+                Console.WriteLine("    samples: " + string.Join(" ", Array.ConvertAll(samples, x => x.ToString("F2"))) + $", {(GC.GetTotalAllocatedBytes(false) - allocated) / (5.0 * frames):F0} bytes per frame");
             return samples[2];
         }
     }

@@ -12,7 +12,8 @@ namespace Unity.Jobs
     /// dependency in the window has executed (dependencies are scheduled earlier, so each is executed or in the window).
     /// A unit is a whole IJob / IJobFor.Schedule, or one batch of a parallel job (several threads take batches of one job at
     /// once); a CombineDependencies record or a parallel job with no batch has none and finishes as soon as it is ready.
-    /// Among ready jobs the lowest sequence goes first, which keeps one chain in schedule order. The thread finishing a
+    /// Among ready jobs the lowest sequence goes first, which keeps one chain in schedule order; a thread that finishes a
+    /// job whose only dependent waits for nothing else runs that dependent next, as a worker picks up a chain's next job. The thread finishing a
     /// job's last unit marks it Executed, frees its [DeallocateOnJobCompletion] containers and readies its dependents.
     /// Exceptions are kept per job (the first one) for the main thread to log after the window.
     /// Two transform jobs that share a hierarchy, one of them writing it, are ordered as scheduled: the shim's reading of
@@ -102,18 +103,45 @@ namespace Unity.Jobs
                     unit = r.UnitsClaimed++;
                     if (r.UnitsClaimed == r.Units) Pop();
                 }
-                try { r.ExecuteUnit(unit); }
-                catch (Exception e) { Interlocked.CompareExchange(ref r.JobError, e, null); }
-                if (Interlocked.Decrement(ref r.UnitsLeft) != 0) continue;
-                r.Executed = true;
-                try { r.DeallocateContainers(); }
-                catch (Exception e) { Interlocked.CompareExchange(ref r.JobError, e, null); }
-                lock (s_Lock)
+                while (true)
                 {
-                    ReadyDependents(r);
-                    if (s_Waiting > 0 && (s_ReadyCount > 0 || s_Remaining == 0)) Monitor.PulseAll(s_Lock);
+                    try { r.ExecuteUnit(unit); }
+                    catch (Exception e) { Interlocked.CompareExchange(ref r.JobError, e, null); }
+                    if (Interlocked.Decrement(ref r.UnitsLeft) != 0) break;
+                    r.Executed = true;
+                    try { r.DeallocateContainers(); }
+                    catch (Exception e) { Interlocked.CompareExchange(ref r.JobError, e, null); }
+                    JobRecord next = ChainSuccessor(r);
+                    if (next != null)
+                    {
+                        // r's only dependent waits for r alone and is one unit: no other thread can reach it, so this
+                        // thread runs it next without the lock (a body's chain of small jobs costs no lock per job).
+                        next.PendingDependencies = 0;
+                        next.UnitsClaimed = 1;
+                        Interlocked.Decrement(ref s_Remaining);
+                        r = next;
+                        unit = 0;
+                        continue;
+                    }
+                    lock (s_Lock)
+                    {
+                        ReadyDependents(r);
+                        if (s_Waiting > 0 && (s_ReadyCount > 0 || s_Remaining == 0)) Monitor.PulseAll(s_Lock);
+                    }
+                    break;
                 }
             }
+        }
+
+        /// <summary>
+        /// The dependent <paramref name="done"/> alone still held back and that is a single unit, or null. Its pending count
+        /// only falls (under the lock, as its other dependencies finish), so reading 1 here means done was the last.
+        /// </summary>
+        static JobRecord ChainSuccessor(JobRecord done)
+        {
+            if (done.DependentCount != 1) return null;
+            JobRecord next = done.Dependents[0];
+            return Volatile.Read(ref next.PendingDependencies) == 1 && next.Units == 1 ? next : null;
         }
 
         /// <summary>A job with no work became ready: it is executed at once, and so on down its dependents (under the lock).</summary>
@@ -132,7 +160,7 @@ namespace Unity.Jobs
             while (s_Finish.Count > 0)
             {
                 JobRecord r = s_Finish.Pop();
-                s_Remaining--;
+                Interlocked.Decrement(ref s_Remaining);
                 for (int d = 0; d < r.DependentCount; d++)
                 {
                     JobRecord dependent = r.Dependents[d];
