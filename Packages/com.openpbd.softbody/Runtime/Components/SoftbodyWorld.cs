@@ -45,11 +45,17 @@ namespace OpenPbd.Components
 
         internal static void Register(Softbody body) => s_Bodies.Add(body);
 
-        /// <summary>The last body gone frees the world's native buffers.</summary>
+        /// <summary>
+        /// The last body gone frees the world's native buffers and forgets the last step's time, so that a new play session
+        /// (with domain reload off, statics survive it) or a new scene whose clock starts again steps at its first fixed step.
+        /// </summary>
         internal static void Unregister(Softbody body)
         {
             s_Bodies.Remove(body);
-            if (s_Bodies.Count > 0 || s_World == null) return;
+            if (s_Bodies.Count > 0) return;
+            s_LastFixedTime = double.NaN;
+            s_LastFrame = -1;
+            if (s_World == null) return;
             s_World.Dispose();
             s_World = null;
         }

@@ -51,6 +51,7 @@ namespace OpenPbd.Solver
         readonly List<int2> m_Found = new List<int2>();
         WorldBounds[] m_Bounds = new WorldBounds[0];
         float[] m_Speeds = new float[0];
+        FrameStep[] m_Plans = new FrameStep[0];
         int[] m_Island = new int[0], m_Substeps = new int[0], m_Size = new int[0];
         JobHandle[] m_Handles = new JobHandle[0];
 
@@ -71,17 +72,29 @@ namespace OpenPbd.Solver
             steps.Clear();
             Grow(n);
             FindIslands(members, dt);
-            for (int k = 0; k < n; k++)
-            {
-                var sim = members[k].Simulation;
-                steps.Add(sim.BeginStep(dt, m_Substeps[m_Island[k]]));
-            }
-            GatherPairs(members);
             JobHandle all = default;
-            for (int k = 0; k < n; k++)
+            try
             {
-                if (m_Island[k] != k) continue; // scheduled with its island's root
-                all = JobHandle.CombineDependencies(all, m_Size[k] == 1 ? ScheduleAlone(members[k].Simulation) : ScheduleIsland(members, k));
+                for (int k = 0; k < n; k++)
+                {
+                    m_Handles[k] = default;
+                    steps.Add(members[k].Simulation.BeginStep(dt, m_Substeps[m_Island[k]]));
+                }
+                GatherPairs(members);
+                for (int k = 0; k < n; k++)
+                {
+                    if (m_Island[k] != k) continue; // scheduled with its island's root
+                    all = JobHandle.CombineDependencies(all, m_Size[k] == 1 ? ScheduleAlone(members[k].Simulation) : ScheduleIsland(members, k));
+                }
+            }
+            catch
+            {
+                // A failure while scheduling (a bad collider, a job left holding an array): finish what was scheduled and
+                // leave every body ready to step again, so one error does not stop the scene.
+                all.Complete();
+                for (int k = 0; k < n; k++) m_Handles[k].Complete();
+                for (int k = 0; k < n; k++) members[k].Simulation.CancelStep();
+                throw;
             }
             JobHandle.ScheduleBatchedJobs();
             all.Complete();
@@ -100,10 +113,7 @@ namespace OpenPbd.Solver
         {
             int n = members.Count, substeps = members[root].Simulation.CurrentStep.Substeps, iterations = 0;
             for (int k = 0; k < n; k++)
-            {
-                m_Handles[k] = default;
                 if (m_Island[k] == root) iterations = math.max(iterations, members[k].Simulation.Settings.Iterations);
-            }
             for (int s = 0; s < substeps; s++)
             {
                 for (int k = 0; k < n; k++) if (m_Island[k] == root) m_Handles[k] = members[k].Simulation.SchedulePredict(m_Handles[k]);
@@ -153,6 +163,7 @@ namespace OpenPbd.Solver
             if (m_Bounds.Length >= n) return;
             Array.Resize(ref m_Bounds, n);
             Array.Resize(ref m_Speeds, n);
+            Array.Resize(ref m_Plans, n);
             Array.Resize(ref m_Island, n);
             Array.Resize(ref m_Substeps, n);
             Array.Resize(ref m_Size, n);
@@ -173,6 +184,7 @@ namespace OpenPbd.Solver
                 var system = members[k].Simulation.System;
                 m_Bounds[k] = SleepPolicy.Bounds(system.Positions.AsReadOnly(), system.Radii.AsReadOnly(), members[k].DefaultRadius, system.Origin);
                 m_Speeds[k] = SleepPolicy.MaxSpeed(system.Velocities.AsReadOnly());
+                m_Plans[k] = SoftbodySimulation.Plan(dt, members[k].Simulation.Settings);
                 m_Island[k] = k;
                 m_Substeps[k] = 0;
                 m_Size[k] = 0;
@@ -180,16 +192,16 @@ namespace OpenPbd.Solver
             for (int a = 0; a < n; a++)
             for (int b = a + 1; b < n; b++)
             {
-                FrameStep pa = SoftbodySimulation.Plan(dt, members[a].Simulation.Settings), pb = SoftbodySimulation.Plan(dt, members[b].Simulation.Settings);
-                if (pa.SimulatedDt != pb.SimulatedDt || !Collide(members[a], members[b])) continue; // different frame lengths cannot step together
-                double margin = (m_Speeds[a] + m_Speeds[b]) * (double)pa.SimulatedDt;
+                float simulated = m_Plans[a].SimulatedDt;
+                double margin = (m_Speeds[a] + m_Speeds[b]) * (double)simulated;
                 if (!(margin < double.PositiveInfinity) || !SleepPolicy.Near(m_Bounds[a], m_Bounds[b], margin)) continue;
+                if (simulated != m_Plans[b].SimulatedDt || !Collide(members[a], members[b])) continue; // different frame lengths cannot step together
                 m_Pairs.Add(RentPair(a, b));
                 Union(a, b);
             }
             for (int k = 0; k < n; k++) m_Size[m_Island[k] = Find(k)]++;
             for (int k = 0; k < n; k++)
-                m_Substeps[m_Island[k]] = math.max(m_Substeps[m_Island[k]], SoftbodySimulation.Plan(dt, members[k].Simulation.Settings).Substeps);
+                m_Substeps[m_Island[k]] = math.max(m_Substeps[m_Island[k]], m_Plans[k].Substeps);
         }
 
         BodyPair RentPair(int a, int b)

@@ -177,7 +177,15 @@ namespace OpenPbd.Solver
         {
             FrameStep step = BeginStep(dt);
             JobHandle handle = default;
-            for (int s = 0; s < step.Substeps; s++) handle = ScheduleSubstep(handle);
+            try
+            {
+                for (int s = 0; s < step.Substeps; s++) handle = ScheduleSubstep(handle);
+            }
+            catch
+            {
+                CancelStep();
+                throw;
+            }
             handle.Complete();
             EndStep();
             return step;
@@ -185,6 +193,7 @@ namespace OpenPbd.Solver
 
         FrameStep m_Step;
         SubstepContext m_Context;
+        JobHandle m_Scheduled; // the last phase scheduled this frame (each depends on the one before)
         bool m_Plastic, m_Stepping;
         int m_Substep;
 
@@ -222,6 +231,7 @@ namespace OpenPbd.Solver
             m_Plastic = StickPlasticity.CanYield(System.StickLimits.AsReadOnly(), System.Sticks.AsReadOnly()); // no stick can yield: no pass
             if (m_Plastic) PlasticityPasses += m_Step.Substeps;
             m_Substep = 0;
+            m_Scheduled = default;
             m_Stepping = true;
             return m_Step;
         }
@@ -252,7 +262,7 @@ namespace OpenPbd.Solver
                 MaxSpeed = m_Settings.MaxSpeed,
             };
             JobHandle handle = integrate.Schedule(System.ParticleCount, ParticleBatch, dependsOn);
-            return new ClearLambdasJob { Lambdas = System.Lambdas }.Schedule(handle);
+            return m_Scheduled = new ClearLambdasJob { Lambdas = System.Lambdas }.Schedule(handle);
         }
 
         /// <summary>One Gauss-Seidel iteration of the substep: the sticks, each added solver, then the pins.</summary>
@@ -260,7 +270,7 @@ namespace OpenPbd.Solver
         {
             RequireStepping();
             JobHandle handle = dependsOn;
-            foreach (var solver in m_Solvers) handle = solver.Schedule(System, m_Context, handle);
+            foreach (var solver in m_Solvers) m_Scheduled = handle = solver.Schedule(System, m_Context, handle);
             return handle;
         }
 
@@ -284,7 +294,7 @@ namespace OpenPbd.Solver
             foreach (var solver in m_Solvers) handle = solver.ScheduleVelocityPass(System, m_Context, handle);
             PreviousSubstep = m_Step.H;
             m_Substep++;
-            return handle;
+            return m_Scheduled = handle;
         }
 
         /// <summary>
@@ -296,12 +306,27 @@ namespace OpenPbd.Solver
             RequireStepping();
             if (m_Substep != m_Step.Substeps) throw new InvalidOperationException($"{m_Substep} of the frame's {m_Step.Substeps} substeps were scheduled");
             m_Stepping = false;
+            m_Scheduled = default;
             foreach (var solver in m_Solvers) solver.EndFrame(System, m_Step.SimulatedDt);
             for (int i = 0; i < System.ParticleCount; i++) System.Forces[i] = float3.zero;
             Time += m_Step.SimulatedDt;
             Frame++;
             ReportBrokenSticks();
             return m_Step;
+        }
+
+        /// <summary>
+        /// Abandons the frame begun by <see cref="BeginStep"/> when scheduling it failed (an exception): completes the jobs
+        /// its phases scheduled, keeps the substeps already scheduled, and advances neither time nor the frame count (the
+        /// forces stay for the next frame). A <see cref="SimulationWorld"/> completes the jobs it scheduled between bodies
+        /// first. Does nothing when no frame was begun.
+        /// </summary>
+        public void CancelStep()
+        {
+            if (!m_Stepping) return;
+            m_Stepping = false;
+            m_Scheduled.Complete();
+            m_Scheduled = default;
         }
 
         /// <summary>Particles (or sticks) per work item of the per-particle jobs.</summary>

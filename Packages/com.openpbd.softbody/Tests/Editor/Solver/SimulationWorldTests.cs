@@ -1,8 +1,10 @@
+using System;
 using System.Collections.Generic;
 using NUnit.Framework;
 using OpenPbd.Constraints;
 using OpenPbd.Dynamics;
 using OpenPbd.Solver;
+using Unity.Jobs;
 using Unity.Mathematics;
 
 namespace OpenPbd.Editor.Tests.Solver
@@ -157,6 +159,47 @@ namespace OpenPbd.Editor.Tests.Solver
             Assert.That(m_Steps[1].Substeps, Is.EqualTo(10));
             Assert.That(m_Steps[2].Substeps, Is.EqualTo(3), "a body apart keeps its own");
             Assert.That(a.Frame, Is.EqualTo(1));
+        }
+
+        /// <summary>A solver whose scheduling fails while <see cref="Throw"/> is set (a stand-in for a bad collider or a held array).</summary>
+        sealed class FailingSolver : IConstraintSolver
+        {
+            public bool Throw = true;
+            public void BeginFrame(VerletParticleSystem system, float frameDt) { }
+            public JobHandle Schedule(VerletParticleSystem system, in SubstepContext context, JobHandle dependsOn) =>
+                Throw ? throw new InvalidOperationException("scheduling failed") : dependsOn;
+            public JobHandle ScheduleVelocityPass(VerletParticleSystem system, in SubstepContext context, JobHandle dependsOn) => dependsOn;
+            public void EndFrame(VerletParticleSystem system, float frameDt) { }
+        }
+
+        [Test]
+        public void AFailureWhileSchedulingLeavesEveryBodyReadyToStepAgain()
+        {
+            var a = Ball(new float3(-0.11f, 0f, 0f), new float3(1f, 0f, 0f)); // a and b in contact: an island
+            var b = Ball(new float3(0.11f, 0f, 0f), new float3(-1f, 0f, 0f));
+            var c = Ball(new float3(50f, 0f, 0f), float3.zero);
+            var failing = new FailingSolver();
+            b.AddConstraintSolver(failing);
+            var members = new List<WorldMember> { Member(a), Member(b), Member(c) };
+            Assert.Throws<InvalidOperationException>(() => m_World.Step(members, 1f / 60f, m_Steps));
+            foreach (var sim in new[] { a, b, c })
+            {
+                Assert.That(sim.IsStepping, Is.False, "no frame left begun");
+                Assert.That(sim.Frame, Is.EqualTo(0), "no frame counted");
+                Assert.That(math.all(math.isfinite(sim.System.Positions[0])), Is.True, "its arrays are the main thread's again (jobs completed)");
+            }
+            failing.Throw = false;
+            m_World.Step(members, 1f / 60f, m_Steps);
+            Assert.That(a.Frame + b.Frame + c.Frame, Is.EqualTo(3), "each steps again");
+
+            var alone = Ball(float3.zero, float3.zero);
+            var failingAlone = new FailingSolver();
+            alone.AddConstraintSolver(failingAlone);
+            Assert.Throws<InvalidOperationException>(() => alone.Step(1f / 60f));
+            Assert.That(alone.IsStepping, Is.False, "Step alone cancels its frame too");
+            failingAlone.Throw = false;
+            alone.Step(1f / 60f);
+            Assert.That(alone.Frame, Is.EqualTo(1));
         }
 
         [Test]
