@@ -28,11 +28,6 @@ namespace OpenPbd.Tests.Components
             return s;
         }
 
-        static IEnumerator Steps(int n)
-        {
-            for (int i = 0; i < n; i++) yield return new WaitForFixedUpdate();
-        }
-
         [UnityTest]
         public IEnumerator NoCollisionPassRunsWhileNoColliderIsInRange()
         {
@@ -44,16 +39,16 @@ namespace OpenPbd.Tests.Components
             }
             m_Scene.Ground(Vector3.zero, 4f);
             var body = m_Scene.Cube(new Vector3(0f, 3f, 0f), 0.5f, 0.125f, 1e-6f, Awake());
-            yield return Steps(20); // 0.4 s: it fell 0.8 m, still 1.9 m above the ground
+            yield return SoftbodyScene.FixedSteps(20); // 0.4 s: it fell 0.8 m, still 1.9 m above the ground
             Assert.That(body.Simulation.Frame, Is.EqualTo(20));
             Assert.That(body.SceneColliders.CollisionFrames, Is.EqualTo(0), "no collision pass: nothing in range");
             Assert.That(body.SceneColliders.Solver, Is.Null);
-            yield return Steps(40); // it lands
+            yield return SoftbodyScene.FixedSteps(40); // it lands
             Assert.That(body.SceneColliders.CollisionFrames, Is.GreaterThan(0));
-            yield return Steps(150); // and settles on the ground
+            yield return SoftbodyScene.FixedSteps(150); // and settles on the ground
             Assert.That(body.SceneColliders.Colliders.Count, Is.EqualTo(1), "the ground only, never the far boxes");
             int frames = body.SceneColliders.CollisionFrames;
-            yield return Steps(10);
+            yield return SoftbodyScene.FixedSteps(10);
             Assert.That(body.SceneColliders.CollisionFrames, Is.EqualTo(frames + 10), "one pass a frame while resting on it");
         }
 
@@ -72,13 +67,13 @@ namespace OpenPbd.Tests.Components
             var plain = m_Scene.Body(json, BodyFormat.Json, Vector3.zero, s);
             var deformable = m_Scene.Body(Hook(""), BodyFormat.JBeam, new Vector3(-5f, 0f, 0f), s);
             var weak = m_Scene.Body(Hook(@", ""beamStrength"": 150"), BodyFormat.JBeam, new Vector3(5f, 0f, 0f), s);
-            yield return Steps(50); // the 196 N weight breaks the 150 N beam at once
+            yield return SoftbodyScene.FixedSteps(50); // the 196 N weight breaks the 150 N beam at once
             Assert.That(plain.Simulation.PlasticityPasses, Is.EqualTo(0), "a JSON stick without limits cannot yield: no pass");
             Assert.That(deformable.Simulation.PlasticityPasses, Is.EqualTo(50 * deformable.settings.substeps), "a JBeam beam yields at its default beamDeform (220 kN): one pass a substep");
             Assert.That(weak.Particles.Sticks[0].Kind, Is.EqualTo(OpenPbd.Dynamics.StickKind.Broken));
             int passes = weak.Simulation.PlasticityPasses;
             Assert.That(passes, Is.GreaterThan(0), "the breakable beam was checked until it broke");
-            yield return Steps(10);
+            yield return SoftbodyScene.FixedSteps(10);
             Assert.That(weak.Simulation.PlasticityPasses, Is.EqualTo(passes), "once broken, nothing is left to yield");
         }
 
@@ -88,10 +83,10 @@ namespace OpenPbd.Tests.Components
             var body = m_Scene.Cube(new Vector3(0f, 3f, 0f), 0.5f, 0.125f, 1e-6f, Awake());
             Assert.That(body.Simulation.GetConstraintSolver<ParticleCollisionSolver>(), Is.Null, "off: no grid, no pass");
             body.settings.selfCollision = true;
-            yield return Steps(1);
+            yield return SoftbodyScene.FixedSteps(1);
             Assert.That(body.Simulation.GetConstraintSolver<ParticleCollisionSolver>(), Is.Not.Null);
             body.settings.selfCollision = false;
-            yield return Steps(1);
+            yield return SoftbodyScene.FixedSteps(1);
             Assert.That(body.Simulation.GetConstraintSolver<ParticleCollisionSolver>(), Is.Null, "and turned off again, removed");
         }
 
@@ -105,7 +100,7 @@ namespace OpenPbd.Tests.Components
             renderer.enabled = false; // no camera can see a disabled renderer, in the Editor's Scene view neither
             yield return null;
             Assert.That(skin.IsBound, Is.True);
-            yield return Steps(10);
+            yield return SoftbodyScene.FixedSteps(10);
             Assert.That(renderer.isVisible, Is.False);
             Assert.That(skin.HandleUpdates, Is.EqualTo(0), "no bone moved while unseen");
             Assert.That(skin.BoundsOnlyUpdates, Is.GreaterThan(0));

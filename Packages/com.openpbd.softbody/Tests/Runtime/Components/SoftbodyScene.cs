@@ -1,3 +1,4 @@
+using System.Collections;
 using System.Collections.Generic;
 using OpenPbd.Assets;
 using OpenPbd.Components;
@@ -90,6 +91,12 @@ namespace OpenPbd.Tests.Components
                 1, 3, 5, 3, 7, 5, // +x
             };
             return new Mesh { name = "cube", vertices = v, triangles = t };
+        }
+
+        /// <summary>Waits for <paramref name="n"/> fixed steps (a [UnityTest] yields it).</summary>
+        public static IEnumerator FixedSteps(int n)
+        {
+            for (int i = 0; i < n; i++) yield return new WaitForFixedUpdate();
         }
 
         /// <summary>The mean world position of the body's particles.</summary>

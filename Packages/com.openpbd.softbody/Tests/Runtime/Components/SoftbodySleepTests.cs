@@ -31,11 +31,6 @@ namespace OpenPbd.Tests.Components
             return s;
         }
 
-        static IEnumerator Steps(int n)
-        {
-            for (int i = 0; i < n; i++) yield return new WaitForFixedUpdate();
-        }
-
         /// <summary>A 0.5 m jelly cube (64 particles) dropped 5 cm onto a ground box at y = 0.</summary>
         Softbody RestingCube(Vector3 at, SoftbodySettings settings)
         {
@@ -75,7 +70,7 @@ namespace OpenPbd.Tests.Components
             int frame = body.Simulation.Frame, slept = body.SleptSteps;
             float3[] positions = body.LocalPositions.ToArray(), velocities = body.Velocities.ToArray();
             double3 origin = body.Origin;
-            yield return Steps(100);
+            yield return SoftbodyScene.FixedSteps(100);
             Assert.That(body.IsSleeping, Is.True);
             Assert.That(body.Simulation.Frame, Is.EqualTo(frame), "no step: no job scheduled for 100 fixed steps");
             Assert.That(body.SleptSteps, Is.EqualTo(slept + 100), "each of them skipped");
@@ -88,7 +83,7 @@ namespace OpenPbd.Tests.Components
         public IEnumerator WithSleepingOffABodyAtRestIsSteppedEveryFixedStep()
         {
             var body = RestingCube(Vector3.zero, Settings(sleeping: false));
-            yield return Steps(300); // 6 s: the body with sleeping on is asleep well before (the test above)
+            yield return SoftbodyScene.FixedSteps(300); // 6 s: the body with sleeping on is asleep well before (the test above)
             Assert.That(body.IsSleeping, Is.False);
             Assert.That(body.Simulation.Frame, Is.EqualTo(300));
             Assert.That(body.SleptSteps, Is.EqualTo(0));
@@ -103,7 +98,7 @@ namespace OpenPbd.Tests.Components
             yield return UntilAsleep(body);
             body.settings.sleeping = false;
             yield return AssertWakes(body, WakeReason.Settings);
-            yield return Steps(100);
+            yield return SoftbodyScene.FixedSteps(100);
             Assert.That(body.IsSleeping, Is.False, "and it stays awake");
         }
 
@@ -138,7 +133,7 @@ namespace OpenPbd.Tests.Components
             Assert.That(reason, Is.EqualTo(WakeReason.Contact));
             Assert.That(faceAtWake, Is.LessThan((float)body.WorldBounds.Min.x), "woken while the pusher's face was still short of the body");
             Assert.That(faceAtWake, Is.GreaterThan(-1.8f), "not at once: only once it came into range");
-            yield return Steps(60);
+            yield return SoftbodyScene.FixedSteps(60);
             Assert.That(SoftbodyScene.Centroid(body).x, Is.GreaterThan(0.2f), "and, awake, it is pushed along");
         }
 
@@ -150,7 +145,7 @@ namespace OpenPbd.Tests.Components
             wall.transform.position = new Vector3(0.36f, 0.5f, 0f); // its face 4 cm from the particles' surface: in range, not touching
             wall.AddComponent<BoxCollider>().size = new Vector3(0.2f, 1f, 1f);
             yield return UntilAsleep(body);
-            yield return Steps(50);
+            yield return SoftbodyScene.FixedSteps(50);
             Assert.That(body.IsSleeping, Is.True, "ground and wall in range, neither moves");
             Assert.That(body.SceneColliders.Colliders.Count, Is.EqualTo(2), "both in range");
             wall.transform.position += new Vector3(-0.01f, 0f, 0f); // a user teleports the static wall 1 cm closer
@@ -190,7 +185,7 @@ namespace OpenPbd.Tests.Components
             float before = SoftbodyScene.Centroid(body).y;
             for (int i = 0; i < body.ParticleCount; i++) body.AddImpulse(i, body.Particles.Masses[i] * new Vector3(0f, 1f, 0f)); // 1 m/s up
             yield return AssertWakes(body, WakeReason.Force);
-            yield return Steps(4);
+            yield return SoftbodyScene.FixedSteps(4);
             Assert.That(SoftbodyScene.Centroid(body).y - before, Is.GreaterThan(0.05f), "thrown up at 1 m/s: about 8 cm in 0.1 s");
         }
 
@@ -244,7 +239,7 @@ namespace OpenPbd.Tests.Components
             yield return UntilAsleep(body);
             Physics.gravity = new Vector3(0f, 9.81f, 0f); // upside down: it must leave the ground
             yield return AssertWakes(body, WakeReason.Gravity);
-            yield return Steps(20);
+            yield return SoftbodyScene.FixedSteps(20);
             Assert.That(SoftbodyScene.Lowest(body), Is.GreaterThan(0.5f), "it falls up");
         }
 
@@ -253,7 +248,7 @@ namespace OpenPbd.Tests.Components
         {
             var body = RestingCube(Vector3.zero, Settings());
             yield return UntilAsleep(body);
-            yield return Steps(10);
+            yield return SoftbodyScene.FixedSteps(10);
             Assert.That(body.IsSleeping, Is.True);
             body.transform.position += new Vector3(0f, 0f, 0.001f);
             yield return AssertWakes(body, WakeReason.Transform);
@@ -275,7 +270,7 @@ namespace OpenPbd.Tests.Components
             int broke = 0;
             hook.StickBroken += (b, stick) => broke++;
             sleeper.WokeUp += (b, r) => reasons.Add(r);
-            yield return Steps(20);
+            yield return SoftbodyScene.FixedSteps(20);
             Assert.That(broke, Is.EqualTo(0), "the beam holds the weight");
             Assert.That(sleeper.IsSleeping, Is.True, "an awake body this far away does not wake it");
             int weight = hook.Particles.Pins[0].Particle == 0 ? 1 : 0;
@@ -302,7 +297,7 @@ namespace OpenPbd.Tests.Components
             yield return UntilAsleep(sleeper);
             var reasons = new List<WakeReason>();
             yield return BreakAHookBeside(sleeper, new Vector3(3f, 0.3f, 0f), reasons); // 2.7 m away: beyond the 1 m break distance
-            yield return Steps(5);
+            yield return SoftbodyScene.FixedSteps(5);
             Assert.That(reasons, Is.Empty);
             Assert.That(sleeper.IsSleeping, Is.True);
         }
@@ -318,7 +313,7 @@ namespace OpenPbd.Tests.Components
             body.Sleep();
             Assert.That(body.IsSleeping, Is.True);
             int frame = body.Simulation.Frame;
-            yield return Steps(5);
+            yield return SoftbodyScene.FixedSteps(5);
             Assert.That(body.Simulation.Frame, Is.EqualTo(frame));
         }
 
@@ -330,7 +325,7 @@ namespace OpenPbd.Tests.Components
             foreach (var b in bodies) if (b.settings.sleeping) yield return UntilAsleep(b);
             var frames = new int[bodies.Count];
             for (int k = 0; k < bodies.Count; k++) frames[k] = bodies[k].Simulation.Frame;
-            yield return Steps(50);
+            yield return SoftbodyScene.FixedSteps(50);
             int stepped = 0;
             for (int k = 0; k < bodies.Count; k++) stepped += bodies[k].Simulation.Frame - frames[k];
             Assert.That(stepped, Is.EqualTo(50), "of 10 bodies only the one with sleeping off was stepped, 3 m from the others");

@@ -31,11 +31,6 @@ namespace OpenPbd.Tests.Components
             return s;
         }
 
-        static IEnumerator Steps(int n)
-        {
-            for (int i = 0; i < n; i++) yield return new WaitForFixedUpdate();
-        }
-
         [UnityTest]
         public IEnumerator AJellyCubeFallsOntoAGroundBoxAndRestsOnItsParticleRadius()
         {
@@ -43,7 +38,7 @@ namespace OpenPbd.Tests.Components
             // A 1 m cube at 0.25 m spacing: 4 x 4 x 4 particles at +-0.125 and +-0.375 m from the centre, stiff sticks.
             var body = m_Scene.Cube(new Vector3(0f, 1f, 0f), 1f, 0.25f, 1e-7f, Settings());
             Assert.That(body.ParticleCount, Is.EqualTo(64));
-            yield return Steps(150);
+            yield return SoftbodyScene.FixedSteps(150);
             // At rest on the box's top (y = 0): the bottom layer touches at its radius, the centroid 1.5 spacings above it.
             Assert.That(SoftbodyScene.Lowest(body), Is.EqualTo(0.05f).Within(0.005f));
             Assert.That(SoftbodyScene.Centroid(body).y, Is.EqualTo(0.05f + 0.375f).Within(0.005f));
@@ -97,7 +92,7 @@ namespace OpenPbd.Tests.Components
             var body = m_Scene.Body(WeakHook, BodyFormat.JBeam, Vector3.zero, Settings(0f));
             var broken = new List<int>();
             body.StickBroken += (b, stick) => { Assert.That(b, Is.SameAs(body)); broken.Add(stick); };
-            yield return Steps(50); // 20 kg weighs 196 N > the 150 N strength
+            yield return SoftbodyScene.FixedSteps(50); // 20 kg weighs 196 N > the 150 N strength
             Assert.That(broken, Is.EqualTo(new[] { 0 }));
             int weight = body.Particles.Pins[0].Particle == 0 ? 1 : 0;
             Assert.That(body.GetPosition(weight).y, Is.LessThan(0.5f), "the weight falls once the stick broke");
@@ -111,7 +106,7 @@ namespace OpenPbd.Tests.Components
             m_Scene.Ground(far);
             var nearBody = m_Scene.Cube(new Vector3(0f, 0.6f, 0f), 1f, 0.25f, 1e-6f, Settings());
             var farBody = m_Scene.Cube(far + new Vector3(0f, 0.6f, 0f), 1f, 0.25f, 1e-6f, Settings());
-            yield return Steps(60);
+            yield return SoftbodyScene.FixedSteps(60);
             for (int i = 0; i < nearBody.ParticleCount; i++)
                 Assert.That((farBody.GetPosition(i) - far - nearBody.GetPosition(i)).magnitude, Is.LessThan(2e-3f),
                     "within the float resolution of Unity's own world positions there (ulp(10 000) = 1 mm)");
@@ -135,7 +130,7 @@ namespace OpenPbd.Tests.Components
         {
             m_Scene.Ground(Vector3.zero);
             var body = m_Scene.Cube(new Vector3(0f, 0.45f, 0f), 0.5f, 0.125f, 1e-6f, Settings(0.03f));
-            yield return Steps(30);
+            yield return SoftbodyScene.FixedSteps(30);
             float startX = SoftbodyScene.Centroid(body).x;
             var pusher = m_Scene.Track(new GameObject("pusher"));
             pusher.transform.position = new Vector3(-0.7f, 0.3f, 0f);
@@ -143,7 +138,7 @@ namespace OpenPbd.Tests.Components
             var rb = pusher.AddComponent<Rigidbody>();
             rb.isKinematic = true;
             pusher.AddComponent<KinematicMover>().Velocity = new Vector3(1f, 0f, 0f);
-            yield return Steps(50); // the pusher's face travels from x = -0.5 to +0.5 m
+            yield return SoftbodyScene.FixedSteps(50); // the pusher's face travels from x = -0.5 to +0.5 m
             float face = pusher.transform.position.x + 0.2f;
             Assert.That(face, Is.GreaterThan(0.4f));
             Assert.That(SoftbodyScene.Centroid(body).x - startX, Is.GreaterThan(0.3f), "the body was pushed along");
@@ -171,7 +166,7 @@ namespace OpenPbd.Tests.Components
             m_Scene.Cube(new Vector3(0f, 0.4f, 0f), 0.5f, 0.125f, 1e-6f, s);
             s.twoWayCoupling = false;
             m_Scene.Cube(new Vector3(10f, 0.4f, 0f), 0.5f, 0.125f, 1e-6f, s);
-            yield return Steps(40);
+            yield return SoftbodyScene.FixedSteps(40);
             Assert.That(coupled.velocity.y, Is.LessThan(-0.01f), "the landing body pushed the plate down");
             Assert.That(uncoupled.velocity.y, Is.EqualTo(0f), "without coupling nothing pushes it");
         }
@@ -180,20 +175,20 @@ namespace OpenPbd.Tests.Components
         public IEnumerator ChangingPhysicsGravityAtRuntimeChangesTheFall()
         {
             var body = m_Scene.Cube(new Vector3(0f, 100f, 0f), 0.5f, 0.25f, 1e-6f, Settings(0f));
-            yield return Steps(5);
+            yield return SoftbodyScene.FixedSteps(5);
             float Height() => SoftbodyScene.Centroid(body).y; // velocities below are its differences
             Physics.gravity = Vector3.zero;
-            yield return Steps(2);
+            yield return SoftbodyScene.FixedSteps(2);
             float y0 = Height();
-            yield return Steps(10);
+            yield return SoftbodyScene.FixedSteps(10);
             float y1 = Height();
-            yield return Steps(10);
+            yield return SoftbodyScene.FixedSteps(10);
             float y2 = Height();
             Assert.That(y2 - y1, Is.EqualTo(y1 - y0).Within(1e-4f), "no gravity: the centroid keeps its velocity");
             Physics.gravity = new Vector3(0f, -20f, 0f);
-            yield return Steps(10);
+            yield return SoftbodyScene.FixedSteps(10);
             float y3 = Height();
-            yield return Steps(10);
+            yield return SoftbodyScene.FixedSteps(10);
             float y4 = Height();
             // Over 0.2 s windows, constant acceleration a: the second difference of displacement is a T^2 = -20 x 0.04.
             Assert.That((y4 - y3) - (y3 - y2), Is.EqualTo(-20f * 0.2f * 0.2f).Within(0.02f));
@@ -342,7 +337,7 @@ namespace OpenPbd.Tests.Components
         {
             var body = m_Scene.Cube(new Vector3(0f, 2f, 0f), 1f, 0.25f, 1e-6f, Settings());
             body.gameObject.AddComponent<BoxCollider>(); // a default Cube keeps its BoxCollider
-            yield return Steps(50);
+            yield return SoftbodyScene.FixedSteps(50);
             Assert.That(SoftbodyScene.Centroid(body).y, Is.LessThan(2f - 0.5f * 9.81f * 0.9f * 0.9f), "it falls freely, not held by its own collider");
         }
 
@@ -369,16 +364,16 @@ namespace OpenPbd.Tests.Components
         {
             var ground = m_Scene.Ground(Vector3.zero);
             var body = m_Scene.Cube(new Vector3(0f, 0.6f, 0f), 0.5f, 0.125f, 1e-6f, Settings(0.03f));
-            yield return Steps(60);
+            yield return SoftbodyScene.FixedSteps(60);
             int held = body.GetClosestParticleTo(new Vector3(0f, 1f, 0f));
             body.AddSpring(held, body.GetPosition(held), 1e-3f, 1f);
-            yield return Steps(20);
+            yield return SoftbodyScene.FixedSteps(20);
             var shift = new Vector3(-500f, 0f, 300f);
             float restingY = SoftbodyScene.Centroid(body).y;
             Vector3 before = SoftbodyScene.Centroid(body);
             ground.transform.position += shift; // the whole world moves...
             body.ShiftOrigin(shift);            // ...and the body is told
-            yield return Steps(20);
+            yield return SoftbodyScene.FixedSteps(20);
             Vector3 after = SoftbodyScene.Centroid(body);
             Assert.That((after - before - shift).magnitude, Is.LessThan(1e-3f), "it moved with the world and stayed at rest");
             Assert.That(after.y, Is.EqualTo(restingY).Within(1e-3f));
@@ -388,14 +383,14 @@ namespace OpenPbd.Tests.Components
         public IEnumerator ChangingAGraphSettingInPlayAppliesItWithoutMovingTheBody()
         {
             var body = m_Scene.Cube(new Vector3(0f, 10f, 0f), 0.5f, 0.25f, 1e-6f, Settings(0f));
-            yield return Steps(10);
+            yield return SoftbodyScene.FixedSteps(10);
             float mass = body.Particles.Masses[0];
             Vector3 before = SoftbodyScene.Centroid(body), velocity = body.GetVelocity(0);
             var s = body.settings;
             s.massScale = 2f;
             s.complianceScale = 10f;
             body.settings = s;
-            yield return Steps(1);
+            yield return SoftbodyScene.FixedSteps(1);
             Assert.That(body.Particles.Masses[0], Is.EqualTo(2f * mass));
             Assert.That(body.Particles.Sticks[0].Compliance, Is.EqualTo(1e-5f).Within(1e-9f));
             // One more 20 ms step of free fall, not a jump back to the spawn height.

@@ -35,11 +35,6 @@ namespace OpenPbd.Tests.Components
             return s;
         }
 
-        static IEnumerator Steps(int n)
-        {
-            for (int i = 0; i < n; i++) yield return new WaitForFixedUpdate();
-        }
-
         static float Highest(Softbody body)
         {
             float y = float.NegativeInfinity;
@@ -55,10 +50,10 @@ namespace OpenPbd.Tests.Components
             SoftbodyWorld.Enabled = world;
             var bodies = new List<Softbody>();
             for (int k = 0; k < 5; k++) bodies.Add(m_Scene.Cube(new Vector3(3f * k, 2f, 0f), 0.5f, 0.125f, 1e-6f, Settings()));
-            yield return Steps(1);
+            yield return SoftbodyScene.FixedSteps(1);
             var frames = new List<int>();
             foreach (var b in bodies) frames.Add(b.Simulation.Frame);
-            yield return Steps(10);
+            yield return SoftbodyScene.FixedSteps(10);
             for (int k = 0; k < bodies.Count; k++) Assert.That(bodies[k].Simulation.Frame, Is.EqualTo(frames[k] + 10), $"body {k}: one step per fixed step");
             if (world) Assert.That(SoftbodyWorld.LastSteppedBodies, Is.EqualTo(5), "all five in the world's last step");
         }
@@ -68,11 +63,11 @@ namespace OpenPbd.Tests.Components
         {
             var bodies = new List<Softbody>();
             for (int k = 0; k < 4; k++) bodies.Add(m_Scene.Cube(new Vector3(3f * k, 2f, 0f), 0.5f, 0.125f, 1e-6f, Settings(sleeping: true)));
-            yield return Steps(1);
+            yield return SoftbodyScene.FixedSteps(1);
             bodies[1].Sleep();
             bodies[3].Sleep();
             int frame = bodies[1].Simulation.Frame;
-            yield return Steps(5);
+            yield return SoftbodyScene.FixedSteps(5);
             Assert.That(SoftbodyWorld.LastSteppedBodies, Is.EqualTo(2), "only the two awake ones");
             Assert.That(bodies[1].Simulation.Frame, Is.EqualTo(frame), "a sleeping body is not stepped");
             Assert.That(bodies[1].IsSleeping && bodies[3].IsSleeping, Is.True);
@@ -99,14 +94,14 @@ namespace OpenPbd.Tests.Components
             Physics.gravity = Vector3.zero; // SoftbodyScene restores it
             var left = m_Scene.Cube(new Vector3(-0.6f, 1f, 0f), 0.5f, 0.125f, 1e-6f, Settings());
             var right = m_Scene.Cube(new Vector3(0.6f, 1f, 0f), 0.5f, 0.125f, 1e-6f, Settings());
-            yield return Steps(1);
+            yield return SoftbodyScene.FixedSteps(1);
             foreach (var (body, v) in new[] { (left, 1f), (right, -1f) })
                 for (int i = 0; i < body.ParticleCount; i++) body.AddImpulse(i, new Vector3(v * body.Particles.Masses[i], 0f, 0f));
             float closest = float.PositiveInfinity;
             bool touched = false;
             for (int step = 0; step < 50; step++) // 1 s: they meet after about 0.28 s
             {
-                yield return Steps(1);
+                yield return SoftbodyScene.FixedSteps(1);
                 closest = Mathf.Min(closest, Closest(left, right));
                 touched |= SoftbodyWorld.LastBodyPairs == 1 && SoftbodyWorld.LastContactPairs > 0;
             }
