@@ -52,6 +52,7 @@ namespace OpenPbd.Components
         // like when it fell asleep (a difference wakes it). Every enabled body is in SoftbodyWorld.Bodies, for the triggers between bodies.
         SleepState m_Sleep;
         WorldBounds m_Bounds = WorldBounds.Empty;
+        float m_MaxSpeed; // the fastest particle after the last step (m/s): how far the body can reach a sleeping one in a step
         SoftbodySettings m_SleepSettings;
         Vector3 m_SleepGravity, m_SleepPosition, m_SleepScale;
         Quaternion m_SleepRotation;
@@ -161,6 +162,8 @@ namespace OpenPbd.Components
         internal bool BeginStep(float dt)
         {
             if (!(dt > 0f)) return false;
+            if (float.IsPositiveInfinity(dt)) throw new ArgumentException($"Softbody '{name}': dt must be finite, got {dt}", nameof(dt));
+            if (m_Simulation != null && m_Simulation.IsStepping) m_Simulation.CancelStep(); // left mid-frame by an exception: step again
             if (settings.Sanitize() && !m_WarnedSettings)
             {
                 m_WarnedSettings = true; // set from code out of range: clamped every step, said once
@@ -204,7 +207,8 @@ namespace OpenPbd.Components
             m_Scene.ApplyImpulses();
             LastStepMilliseconds = milliseconds;
             UpdateBounds();
-            m_Sleep = SleepPolicy.AfterStep(m_Sleep, settings.ToSleepSettings(), SleepPolicy.MaxSpeed(Velocities), step.SimulatedDt);
+            m_MaxSpeed = SleepPolicy.MaxSpeed(Velocities);
+            m_Sleep = SleepPolicy.AfterStep(m_Sleep, settings.ToSleepSettings(), m_MaxSpeed, step.SimulatedDt);
             if (m_Sleep.Asleep) FallAsleep();
         }
 
@@ -278,7 +282,8 @@ namespace OpenPbd.Components
             for (int i = 0; i < bodies.Count; i++) // not foreach: an interface's enumerator is boxed, and a sleeping body allocates nothing
             {
                 var other = bodies[i];
-                if (other != this && other.IsBuilt && !other.m_Sleep.Asleep && SleepPolicy.Near(m_Bounds, other.m_Bounds, margin)) return WakeReason.Contact;
+                if (other != this && other.IsBuilt && !other.m_Sleep.Asleep && SleepPolicy.Near(m_Bounds, other.m_Bounds, margin + other.m_MaxSpeed * dt))
+                    return WakeReason.Contact; // within reach this step: woken before the other body gets there
             }
             return WakeReason.None;
         }

@@ -91,24 +91,35 @@ namespace OpenPbd.Components
         {
             LastSteppedBodies = 0;
             if (!(dt > 0f)) return;
+            if (float.IsPositiveInfinity(dt)) throw new System.ArgumentException($"SoftbodyWorld: dt must be finite, got {dt}", nameof(dt));
             s_Snapshot.Clear();
             s_Snapshot.AddRange(s_Bodies); // a rebuild's events may enable or disable bodies
             s_Due.Clear();
             s_Members.Clear();
             foreach (var body in s_Snapshot)
             {
-                if (body == null || !body.isActiveAndEnabled || body.settings.updateMode != mode || !body.BeginStep(dt)) continue;
-                s_Due.Add(body);
-                s_Members.Add(body.WorldMember);
+                if (body == null || !body.isActiveAndEnabled || body.settings.updateMode != mode) continue;
+                try
+                {
+                    if (body.BeginStep(dt)) s_Due.Add(body);
+                }
+                catch (System.Exception e) { Debug.LogException(e, body); } // one body's failure skips that body only
             }
             s_Snapshot.Clear();
+            for (int k = s_Due.Count - 1; k >= 0; k--) // a later body's rebuild events may have disabled an earlier one
+                if (!(s_Due[k].isActiveAndEnabled && s_Due[k].IsBuilt)) s_Due.RemoveAt(k);
+            foreach (var body in s_Due) s_Members.Add(body.WorldMember);
             LastSteppedBodies = s_Due.Count;
             if (s_Due.Count == 0) return;
             s_World ??= new SimulationWorld();
             s_Timer.Restart();
             s_World.Step(s_Members, dt, s_Steps);
             double ms = s_Timer.Elapsed.TotalMilliseconds;
-            for (int k = 0; k < s_Due.Count; k++) s_Due[k].EndStep(s_Steps[k], ms);
+            for (int k = 0; k < s_Due.Count; k++)
+            {
+                try { s_Due[k].EndStep(s_Steps[k], ms); }
+                catch (System.Exception e) { Debug.LogException(e, s_Due[k]); } // an event handler's failure, that body's only
+            }
             s_Due.Clear();
             s_Members.Clear();
         }

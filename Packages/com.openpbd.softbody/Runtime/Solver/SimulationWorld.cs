@@ -89,16 +89,43 @@ namespace OpenPbd.Solver
             }
             catch
             {
-                // A failure while scheduling (a bad collider, a job left holding an array): finish what was scheduled and
-                // leave every body ready to step again, so one error does not stop the scene.
+                // A failure while scheduling (a bad collider, a job left holding an array): finish what was scheduled, end
+                // the frames scheduled whole (their jobs ran) and cancel the others, so one error does not stop the scene.
                 all.Complete();
                 for (int k = 0; k < n; k++) m_Handles[k].Complete();
-                for (int k = 0; k < n; k++) members[k].Simulation.CancelStep();
+                EndAll(members, true); // its own failures give way to the one being rethrown
                 throw;
             }
             JobHandle.ScheduleBatchedJobs();
             all.Complete();
-            for (int k = 0; k < n; k++) members[k].Simulation.EndStep();
+            Exception failed = EndAll(members, false);
+            if (failed != null) System.Runtime.ExceptionServices.ExceptionDispatchInfo.Capture(failed).Throw();
+        }
+
+        /// <summary>
+        /// Ends every member's frame (cancels it when <paramref name="cancelPartial"/> and not all its substeps were
+        /// scheduled), each one even when another throws (a StickBroken handler, a solver's EndFrame); returns the first
+        /// exception, or null.
+        /// </summary>
+        static Exception EndAll(IReadOnlyList<WorldMember> members, bool cancelPartial)
+        {
+            Exception first = null;
+            for (int k = 0; k < members.Count; k++)
+            {
+                var sim = members[k].Simulation;
+                try
+                {
+                    if (!sim.IsStepping) continue;
+                    if (cancelPartial && sim.ScheduledSubsteps != sim.CurrentStep.Substeps) sim.CancelStep();
+                    else sim.EndStep();
+                }
+                catch (Exception e)
+                {
+                    first ??= e;
+                    if (sim.IsStepping) sim.CancelStep();
+                }
+            }
+            return first;
         }
 
         static JobHandle ScheduleAlone(SoftbodySimulation sim)
@@ -193,7 +220,7 @@ namespace OpenPbd.Solver
             for (int b = a + 1; b < n; b++)
             {
                 float simulated = m_Plans[a].SimulatedDt;
-                double margin = (m_Speeds[a] + m_Speeds[b]) * (double)simulated;
+                double margin = Margin(members[a], members[b], a, b, simulated);
                 if (!(margin < double.PositiveInfinity) || !SleepPolicy.Near(m_Bounds[a], m_Bounds[b], margin)) continue;
                 if (simulated != m_Plans[b].SimulatedDt || !Collide(members[a], members[b])) continue; // different frame lengths cannot step together
                 m_Pairs.Add(RentPair(a, b));
@@ -235,8 +262,7 @@ namespace OpenPbd.Solver
             {
                 WorldMember a = members[pair.A], b = members[pair.B];
                 VerletParticleSystem sa = a.Simulation.System, sb = b.Simulation.System;
-                float dt = a.Simulation.CurrentStep.SimulatedDt;
-                float margin = (m_Speeds[pair.A] + m_Speeds[pair.B]) * dt;
+                float margin = Margin(a, b, pair.A, pair.B, a.Simulation.CurrentStep.SimulatedDt);
                 float3 offset = (float3)(sb.Origin - sa.Origin);
                 Inside(sb, b.DefaultRadius, m_Bounds[pair.A], margin);
                 m_Found.Clear();
@@ -261,6 +287,13 @@ namespace OpenPbd.Solver
                 LastContactPairs += pair.Count;
             }
         }
+
+        /// <summary>
+        /// How far (m) two members' particles may close in during a frame of <paramref name="dt"/>: their fastest speeds at its
+        /// start times dt, plus the larger default radius, for what the frame's forces and other contacts add.
+        /// </summary>
+        float Margin(in WorldMember a, in WorldMember b, int ia, int ib, float dt) =>
+            (m_Speeds[ia] + m_Speeds[ib]) * dt + math.max(a.DefaultRadius, b.DefaultRadius);
 
         static float Radius(VerletParticleSystem system, int i, float defaultRadius) => system.Radii[i] > 0f ? system.Radii[i] : defaultRadius;
 

@@ -200,6 +200,9 @@ namespace OpenPbd.Solver
         /// <summary>How the frame begun last (<see cref="BeginStep"/>) is split.</summary>
         public FrameStep CurrentStep => m_Step;
 
+        /// <summary>Substeps of the current frame scheduled so far (all of them once <see cref="CurrentStep"/>.Substeps are).</summary>
+        public int ScheduledSubsteps => m_Substep;
+
         /// <summary>Whether a frame was begun (<see cref="BeginStep"/>) and not yet ended (<see cref="EndStep"/>).</summary>
         public bool IsStepping => m_Stepping;
 
@@ -306,6 +309,7 @@ namespace OpenPbd.Solver
             RequireStepping();
             if (m_Substep != m_Step.Substeps) throw new InvalidOperationException($"{m_Substep} of the frame's {m_Step.Substeps} substeps were scheduled");
             m_Stepping = false;
+            m_Scheduled.Complete(); // already complete when the caller waited, as it must
             m_Scheduled = default;
             foreach (var solver in m_Solvers) solver.EndFrame(System, m_Step.SimulatedDt);
             for (int i = 0; i < System.ParticleCount; i++) System.Forces[i] = float3.zero;

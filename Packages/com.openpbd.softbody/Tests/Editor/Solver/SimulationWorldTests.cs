@@ -164,12 +164,43 @@ namespace OpenPbd.Editor.Tests.Solver
         /// <summary>A solver whose scheduling fails while <see cref="Throw"/> is set (a stand-in for a bad collider or a held array).</summary>
         sealed class FailingSolver : IConstraintSolver
         {
-            public bool Throw = true;
+            public bool Throw = true, ThrowAtEnd;
             public void BeginFrame(VerletParticleSystem system, float frameDt) { }
             public JobHandle Schedule(VerletParticleSystem system, in SubstepContext context, JobHandle dependsOn) =>
                 Throw ? throw new InvalidOperationException("scheduling failed") : dependsOn;
             public JobHandle ScheduleVelocityPass(VerletParticleSystem system, in SubstepContext context, JobHandle dependsOn) => dependsOn;
-            public void EndFrame(VerletParticleSystem system, float frameDt) { }
+            public void EndFrame(VerletParticleSystem system, float frameDt)
+            {
+                if (ThrowAtEnd) throw new InvalidOperationException("end of frame failed");
+            }
+        }
+
+        [Test]
+        public void WhenALaterBodyFailsToScheduleTheBodiesScheduledWholeEndTheirFrame()
+        {
+            var a = Ball(new float3(-0.11f, 0f, 0f), new float3(1f, 0f, 0f)); // an island, scheduled first
+            var b = Ball(new float3(0.11f, 0f, 0f), new float3(-1f, 0f, 0f));
+            var c = Ball(new float3(50f, 0f, 0f), float3.zero);               // alone, scheduled last
+            c.AddConstraintSolver(new FailingSolver());
+            var members = new List<WorldMember> { Member(a), Member(b), Member(c) };
+            Assert.Throws<InvalidOperationException>(() => m_World.Step(members, 1f / 60f, m_Steps));
+            Assert.That(a.Frame, Is.EqualTo(1), "a's jobs ran whole: its frame is ended (time advanced, forces cleared)");
+            Assert.That(b.Frame, Is.EqualTo(1));
+            Assert.That(c.Frame, Is.EqualTo(0), "c's frame was cancelled");
+            Assert.That(a.IsStepping || b.IsStepping || c.IsStepping, Is.False);
+        }
+
+        [Test]
+        public void AFailureAtTheEndOfOneBodysFrameStillEndsEveryOtherFrame()
+        {
+            var a = Ball(new float3(0f, 0f, 0f), float3.zero);
+            var b = Ball(new float3(10f, 0f, 0f), float3.zero);
+            a.AddConstraintSolver(new FailingSolver { Throw = false, ThrowAtEnd = true });
+            var members = new List<WorldMember> { Member(a), Member(b) };
+            Assert.Throws<InvalidOperationException>(() => m_World.Step(members, 1f / 60f, m_Steps));
+            Assert.That(b.IsStepping, Is.False, "b's frame was ended although a's threw first");
+            Assert.That(b.Frame, Is.EqualTo(1));
+            Assert.That(a.IsStepping, Is.False);
         }
 
         [Test]

@@ -158,13 +158,17 @@ namespace OpenPbd.Tests.Components
             var sleeper = RestingCube(Vector3.zero, Settings());
             yield return UntilAsleep(sleeper);
             var faller = m_Scene.Cube(new Vector3(0f, 3f, 0f), 0.5f, 0.125f, 1e-6f, Settings());
-            double gapAtWake = double.NaN;
-            sleeper.WokeUp += (b, r) => gapAtWake = faller.WorldBounds.Min.y - b.WorldBounds.Max.y;
+            double gapAtWake = double.NaN, reach = double.NaN;
+            sleeper.WokeUp += (b, r) =>
+            {
+                gapAtWake = faller.WorldBounds.Min.y - b.WorldBounds.Max.y;
+                reach = SleepSettings.Default.ContactMargin + OpenPbd.Solver.SleepPolicy.MaxSpeed(faller.Velocities) * SoftbodyScene.Step;
+            };
             for (int i = 0; i < 60 && sleeper.IsSleeping; i++) yield return new WaitForFixedUpdate();
             Assert.That(sleeper.IsSleeping, Is.False);
             Assert.That(sleeper.LastWakeReason, Is.EqualTo(WakeReason.Contact));
-            Assert.That(gapAtWake, Is.LessThanOrEqualTo(SleepSettings.Default.ContactMargin), "when the awake body's bounds came within the margin");
-            Assert.That(gapAtWake, Is.GreaterThan(-0.5), "not long after");
+            Assert.That(gapAtWake, Is.LessThanOrEqualTo(reach), "when the awake body came within reach: the margin plus its fastest particle's speed times dt");
+            Assert.That(gapAtWake, Is.GreaterThan(0.0), "before the falling body got there, so the sleeper pushes back at the contact");
         }
 
         [UnityTest]
