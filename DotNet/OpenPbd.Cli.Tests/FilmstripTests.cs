@@ -70,5 +70,28 @@ namespace OpenPbd.Cli.Tests
             }
             finally { File.Delete(png); }
         }
+
+        [Test]
+        public void SimulateWritesAnAnimatedGifOfOnePanelEveryKFrames()
+        {
+            string gif = Path.Combine(Path.GetTempPath(), $"openpbd-run-{Guid.NewGuid():N}.gif");
+            try
+            {
+                var (code, output, errors) = Cli.Run("simulate", Sample("chain.json"), "--frames", "20", "--gif", gif, "--gif-every", "5");
+                Assert.That(code, Is.EqualTo(0), errors);
+                Assert.That(output, Does.Contain("5 pictures, one every 5 frames"), "frames 0, 5, 10, 15 and 20");
+                var bytes = File.ReadAllBytes(gif);
+                var info = Sdcb.SimdCodecs.Gif.GifDecoder.ReadInfo(bytes);
+                Assert.That(info.FrameCount, Is.EqualTo(5));
+                Assert.That(info.Width, Is.EqualTo(FilmstripWriter.PanelSize), "one panel a picture");
+                Assert.That(info.Height, Is.EqualTo(FilmstripWriter.PanelSize + FilmstripWriter.LabelHeight));
+                var first = Sdcb.SimdCodecs.Gif.GifDecoder.Decode(bytes);
+                int corner = 4 * ((first.Height - 1) * first.Width + (first.Width - 1));
+                Assert.That(first.Rgba[corner + 3], Is.EqualTo(255), "opaque");
+                Assert.That(Cli.Run("simulate", Sample("chain.json"), "--gif", Path.GetTempPath()).code, Is.EqualTo(2), "a folder is refused");
+                Assert.That(Cli.Run("simulate", Sample("chain.json"), "--gif", gif, "--gif-every", "0").code, Is.EqualTo(2), "every 0 frames is refused");
+            }
+            finally { File.Delete(gif); }
+        }
     }
 }

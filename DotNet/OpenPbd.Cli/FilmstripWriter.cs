@@ -64,13 +64,34 @@ namespace OpenPbd.Cli
         public static FilmstripWriter FromOptions(Options o, int frames, BodyReadResult body)
         {
             if (!(o.String("png") is string path)) return null;
-            if (Directory.Exists(path)) throw new UsageException($"--png {path} is a folder: give a file path");
-            string folder = Path.GetDirectoryName(Path.GetFullPath(path));
-            if (!Directory.Exists(folder)) throw new UsageException($"--png {path}: the folder {folder} does not exist");
             var chosen = o.String("png-frames") is string list
                 ? list.Split(',').Select(s => int.TryParse(s.Trim(), NumberStyles.Integer, CultureInfo.InvariantCulture, out int f) && f >= 0 && f <= frames
                     ? f : throw new UsageException($"--png-frames takes frame numbers from 0 to {frames}, comma-separated, got '{s}'")).ToArray()
                 : Enumerable.Range(0, 5).Select(k => (int)Math.Round(k * frames / 4.0)).ToArray();
+            return Create(o, "png", path, chosen, body);
+        }
+
+        /// <summary>
+        /// The writer of simulate's --gif (null without it): frames 0, k, 2k, ... up to the run's <paramref name="frames"/>,
+        /// k from --gif-every (default: about 50 pictures).
+        /// </summary>
+        public static FilmstripWriter GifFromOptions(Options o, int frames, BodyReadResult body)
+        {
+            if (!(o.String("gif") is string path)) return null;
+            int every = o.Int("gif-every", 1, 1_000_000) ?? Math.Max(1, frames / 50);
+            var writer = Create(o, "gif", path, Enumerable.Range(0, frames / every + 1).Select(k => k * every), body);
+            writer.Interval = every;
+            return writer;
+        }
+
+        /// <summary>Frames between two pictures of a --gif writer (1 for a filmstrip).</summary>
+        public int Interval { get; private set; } = 1;
+
+        static FilmstripWriter Create(Options o, string option, string path, IEnumerable<int> chosen, BodyReadResult body)
+        {
+            if (Directory.Exists(path)) throw new UsageException($"--{option} {path} is a folder: give a file path");
+            string folder = Path.GetDirectoryName(Path.GetFullPath(path));
+            if (!Directory.Exists(folder)) throw new UsageException($"--{option} {path}: the folder {folder} does not exist");
             float yaw = 0f, pitch = 0f;
             if (o.String("camera") is string camera)
             {
@@ -253,6 +274,37 @@ namespace OpenPbd.Cli
             var image = Render();
             image.Save(m_Path);
             return (image.Width, image.Height);
+        }
+
+        /// <summary>
+        /// Renders the frames and writes them as an animated GIF, one panel a picture (same view and scale in all), each
+        /// shown for <paramref name="secondsPerPicture"/> (at least 0.02 s: GIF delays are in 1/100 s, and viewers slow
+        /// shorter ones down), looping (Sdcb.SimdCodecs.Gif). Returns the pictures written.
+        /// </summary>
+        public int SaveGif(double secondsPerPicture)
+        {
+            var strip = Render();
+            int height = strip.Height;
+            var duration = TimeSpan.FromSeconds(Math.Max(0.02, Math.Round(secondsPerPicture, 2)));
+            var pictures = new List<Sdcb.SimdCodecs.Gif.GifAnimationFrame>();
+            for (int panel = 0; panel < PanelCount; panel++)
+            {
+                var rgba = new byte[PanelSize * height * 4];
+                for (int y = 0; y < height; y++)
+                    for (int x = 0; x < PanelSize; x++)
+                    {
+                        var (r, g, b) = strip.Get(panel * (PanelSize + Gap) + x, y);
+                        int i = 4 * (y * PanelSize + x);
+                        rgba[i] = r;
+                        rgba[i + 1] = g;
+                        rgba[i + 2] = b;
+                        rgba[i + 3] = 255;
+                    }
+                pictures.Add(new Sdcb.SimdCodecs.Gif.GifAnimationFrame(rgba, duration));
+            }
+            File.WriteAllBytes(m_Path, Sdcb.SimdCodecs.Gif.GifEncoder.EncodeAnimation(pictures, PanelSize, height, 4,
+                new Sdcb.SimdCodecs.Gif.GifEncodeOptions { LoopCount = 0 }));
+            return pictures.Count;
         }
     }
 }

@@ -8,7 +8,7 @@ namespace OpenPbd.Cli
         const string Usage = @"usage:
   openpbd simulate [file.json|file.jbeam|folder] [--frames N] [--dt s] [--substeps n] [--iterations i]
                    [--mode sequential|colored] [--report out.json] [--every k] [JBeam parts]
-                   [--png film.png [--png-frames a,b,c] [--camera yaw,pitch]]
+                   [--png film.png [--png-frames a,b,c]] [--gif run.gif [--gif-every k]] [--camera yaw,pitch]
   openpbd inspect <file.jbeam|folder|file.json> [--json] [JBeam parts]
   openpbd parse-bench <file.jbeam|folder|file.json> [--seconds s] | --generate N
   openpbd bench [--seconds s] [--part all|sticks|scaling|crossover] [--plot file.png]

@@ -19,7 +19,7 @@ namespace OpenPbd.Cli
 
         public static int Run(IEnumerable<string> args)
         {
-            var o = new Options(args, AssemblyArguments.With("frames", "dt", "substeps", "iterations", "mode", "report", "every", "png", "png-frames", "camera"));
+            var o = new Options(args, AssemblyArguments.With("frames", "dt", "substeps", "iterations", "mode", "report", "every", "png", "png-frames", "camera", "gif", "gif-every"));
             if (o.Positional.Count > 1) throw new UsageException("simulate takes one file");
             string file = o.Positional.Count == 1 ? o.Positional[0] : FindDefaultFile();
             int frames = o.Int("frames", 1, MaxFrames) ?? 600;
@@ -58,7 +58,9 @@ namespace OpenPbd.Cli
             var start = Energy.Measure(sim.System, settings.Gravity, sim.PreviousSubstep);
             report?.Frame(sim, config.ParticleIds, start);
             var film = FilmstripWriter.FromOptions(o, frames, body);
+            var gif = FilmstripWriter.GifFromOptions(o, frames, body);
             film?.Capture(0, sim.Time, sim.System);
+            gif?.Capture(0, sim.Time, sim.System);
             var frameMs = new double[frames];
             long projections = 0;
             float maxStrain = start.MaxStrain;
@@ -76,6 +78,7 @@ namespace OpenPbd.Cli
                 maxStrain = Math.Max(maxStrain, e.MaxStrain);
                 if (report != null && (f + 1) % every == 0) report.Frame(sim, config.ParticleIds, e);
                 film?.Capture(f + 1, sim.Time, sim.System);
+                gif?.Capture(f + 1, sim.Time, sim.System);
                 progress.Report(() => $"frame {f + 1}/{frames} ({100.0 * (f + 1) / frames:F0}%)");
             }
             progress.Dispose();
@@ -93,6 +96,7 @@ namespace OpenPbd.Cli
                               (Math.Abs(start.Total) > 0 ? $" ({drift / Math.Abs(start.Total):P3})" : " (no relative drift: the start energy is 0)"));
             if (report != null) Console.WriteLine($"report      {o.String("report")}");
             if (film != null) Console.WriteLine($"png         {o.String("png")} ({film.PanelCount} frames, {film.Save().width} px wide)");
+            if (gif != null) Console.WriteLine($"gif         {o.String("gif")} ({gif.SaveGif(settings.Dt * gif.Interval)} pictures, one every {gif.Interval} frames)");
             return 0;
         }
 
