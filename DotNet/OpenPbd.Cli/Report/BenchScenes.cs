@@ -185,11 +185,9 @@ namespace OpenPbd.Cli.Report
     /// rest-length crossings over 5 periods, against the analytic 2 pi sqrt(m alpha) = 0.6283 s (XPBD's implicit Euler
     /// lengthens it to 2 pi h / atan(omega h)).
     /// </summary>
-    public sealed class OscillatorScene : BenchScene
+    public sealed class OscillatorScene : PeriodScene
     {
         public const float Compliance = 1e-2f, Mass = 1f;
-        readonly List<double> m_Crossings = new List<double>();
-        double m_Previous, m_PreviousTime;
         public static double Period => 2.0 * Math.PI * Math.Sqrt(Mass * Compliance);
 
         public OscillatorScene()
@@ -206,23 +204,47 @@ namespace OpenPbd.Cli.Report
             Pins.Add(new Pin { Particle = 0, Anchor = float3.zero });
         }
 
+        protected override double AnalyticPeriod => Period;
+        protected override double StartCoordinate => 0.5; // released at 1.5 m
+
+        /// <summary>The stick's stretch x - 1 m: its zero crossings are the rest-length crossings.</summary>
+        protected override double Coordinate(SoftbodySimulation sim) => sim.System.Positions[1].x - 1.0;
+    }
+
+    /// <summary>
+    /// A scene whose error is the relative error of a period measured from the zero crossings of one coordinate
+    /// (<see cref="BenchErrors.CrossingTime"/>, <see cref="BenchErrors.PeriodFromCrossings"/>) against an analytic period.
+    /// </summary>
+    public abstract class PeriodScene : BenchScene
+    {
+        readonly List<double> m_Crossings = new List<double>();
+        double m_Previous, m_PreviousTime;
+
+        protected abstract double AnalyticPeriod { get; }
+
+        /// <summary>The coordinate whose zero crossings mark the half periods.</summary>
+        protected abstract double Coordinate(SoftbodySimulation sim);
+
+        /// <summary>The coordinate at the release (time 0).</summary>
+        protected abstract double StartCoordinate { get; }
+
         protected override void BeginRun()
         {
             m_Crossings.Clear();
-            m_Previous = 0.5;
+            m_Previous = StartCoordinate;
             m_PreviousTime = 0;
         }
 
         protected override void Observe(SoftbodySimulation sim, double time)
         {
-            double x = sim.System.Positions[1].x - 1.0;
+            double x = Coordinate(sim);
             double t = BenchErrors.CrossingTime(m_PreviousTime, m_Previous, time, x);
             if (!double.IsNaN(t)) m_Crossings.Add(t);
             m_Previous = x;
             m_PreviousTime = time;
         }
 
-        protected override double Error(float3[] final) => BenchErrors.Relative(BenchErrors.PeriodFromCrossings(m_Crossings), Period);
+        protected override double Error(float3[] final) => BenchErrors.Relative(BenchErrors.PeriodFromCrossings(m_Crossings), AnalyticPeriod);
     }
 
     /// <summary>
@@ -230,10 +252,8 @@ namespace OpenPbd.Cli.Report
     /// g = 9.81. The error is the relative error of the period measured from the bottom crossings over two periods
     /// against the analytic T = 1.180341 x 2 pi sqrt(L / g) = 2.3678 s.
     /// </summary>
-    public sealed class PendulumScene : BenchScene
+    public sealed class PendulumScene : PeriodScene
     {
-        readonly List<double> m_Crossings = new List<double>();
-        double m_Previous, m_PreviousTime;
         public static double Period => BenchErrors.PendulumRatio90 * BenchErrors.SmallAmplitudePeriod(1.0, 9.81);
 
         public PendulumScene()
@@ -249,23 +269,11 @@ namespace OpenPbd.Cli.Report
             Pins.Add(new Pin { Particle = 0, Anchor = float3.zero });
         }
 
-        protected override void BeginRun()
-        {
-            m_Crossings.Clear();
-            m_Previous = 1.0;
-            m_PreviousTime = 0;
-        }
+        protected override double AnalyticPeriod => Period;
+        protected override double StartCoordinate => 1.0; // released horizontal, x = L
 
-        protected override void Observe(SoftbodySimulation sim, double time)
-        {
-            double x = sim.System.Positions[1].x;
-            double t = BenchErrors.CrossingTime(m_PreviousTime, m_Previous, time, x);
-            if (!double.IsNaN(t)) m_Crossings.Add(t);
-            m_Previous = x;
-            m_PreviousTime = time;
-        }
-
-        protected override double Error(float3[] final) => BenchErrors.Relative(BenchErrors.PeriodFromCrossings(m_Crossings), Period);
+        /// <summary>The bob's x: its zero crossings are the bottom crossings.</summary>
+        protected override double Coordinate(SoftbodySimulation sim) => sim.System.Positions[1].x;
     }
 
     /// <summary>

@@ -192,14 +192,21 @@ namespace OpenPbd.Components
         }
 
         /// <summary>How <see cref="SoftbodyWorld"/> steps this body with the others (valid after <see cref="BeginStep"/> returned true).</summary>
-        internal WorldMember WorldMember => new WorldMember
+        internal WorldMember WorldMember
         {
-            Simulation = m_Simulation,
-            DefaultRadius = settings.ToCollisionSettings().DefaultRadius,
-            Layer = gameObject.layer,
-            CollisionMask = settings.collisionLayers,
-            MaxDepenetrationSpeed = settings.ToCollisionSettings().MaxDepenetrationSpeed,
-        };
+            get
+            {
+                CollisionSettings collision = settings.ToCollisionSettings();
+                return new WorldMember
+                {
+                    Simulation = m_Simulation,
+                    DefaultRadius = collision.DefaultRadius,
+                    Layer = gameObject.layer,
+                    CollisionMask = settings.collisionLayers,
+                    MaxDepenetrationSpeed = collision.MaxDepenetrationSpeed,
+                };
+            }
+        }
 
         /// <summary>The main-thread work after a step's jobs completed: impulses on rigidbodies, bounds, the sleep timer.</summary>
         internal void EndStep(FrameStep step, double milliseconds)

@@ -103,6 +103,19 @@ namespace OpenPbd.Solver
         public int Start;
         public int End;
 
+        /// <summary>The job over colour batch [<paramref name="start"/>, <paramref name="end"/>) of <paramref name="system"/>'s sticks.</summary>
+        public static ProjectStickLanesJob Over(VerletParticleSystem system, in SubstepContext context, int start, int end) => new ProjectStickLanesJob
+        {
+            Positions = system.Positions,
+            Displacements = system.Displacements,
+            InverseMasses = system.InverseMasses,
+            Sticks = system.Sticks,
+            Lambdas = system.Lambdas,
+            Context = context,
+            Start = start,
+            End = end,
+        };
+
         /// <summary>Lane groups in [start, end).</summary>
         public static int Groups(int start, int end) => (end - start + StickLaneProjection.Lanes - 1) / StickLaneProjection.Lanes;
 

@@ -84,7 +84,7 @@ namespace OpenPbd.Solver
                 for (int k = 0; k < n; k++)
                 {
                     if (m_Island[k] != k) continue; // scheduled with its island's root
-                    all = JobHandle.CombineDependencies(all, m_Size[k] == 1 ? ScheduleAlone(members[k].Simulation) : ScheduleIsland(members, k));
+                    all = JobHandle.CombineDependencies(all, m_Size[k] == 1 ? members[k].Simulation.ScheduleSubsteps(default) : ScheduleIsland(members, k));
                 }
             }
             catch
@@ -126,13 +126,6 @@ namespace OpenPbd.Solver
                 }
             }
             return first;
-        }
-
-        static JobHandle ScheduleAlone(SoftbodySimulation sim)
-        {
-            JobHandle h = default;
-            for (int s = 0; s < sim.CurrentStep.Substeps; s++) h = sim.ScheduleSubstep(h);
-            return h;
         }
 
         /// <summary>The island of <paramref name="root"/>: substep by substep, iteration by iteration, the contacts after each iteration.</summary>

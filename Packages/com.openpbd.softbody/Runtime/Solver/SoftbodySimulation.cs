@@ -171,15 +171,15 @@ namespace OpenPbd.Solver
 
         /// <summary>
         /// Steps one frame of <paramref name="dt"/> seconds (positive and finite, else ArgumentException): <see cref="BeginStep"/>,
-        /// every substep's jobs (<see cref="ScheduleSubstep"/>), one wait for them, <see cref="EndStep"/>.
+        /// every substep's jobs (<see cref="ScheduleSubsteps"/>), one wait for them, <see cref="EndStep"/>.
         /// </summary>
         public FrameStep Step(float dt)
         {
             FrameStep step = BeginStep(dt);
-            JobHandle handle = default;
+            JobHandle handle;
             try
             {
-                for (int s = 0; s < step.Substeps; s++) handle = ScheduleSubstep(handle);
+                handle = ScheduleSubsteps(default);
             }
             catch
             {
@@ -237,6 +237,14 @@ namespace OpenPbd.Solver
             m_Scheduled = default;
             m_Stepping = true;
             return m_Step;
+        }
+
+        /// <summary>Schedules every substep of the frame not yet scheduled, each whole, after <paramref name="dependsOn"/>.</summary>
+        public JobHandle ScheduleSubsteps(JobHandle dependsOn)
+        {
+            JobHandle handle = dependsOn;
+            while (m_Substep < m_Step.Substeps) handle = ScheduleSubstep(handle);
+            return handle;
         }
 
         /// <summary>Schedules the next substep whole after <paramref name="dependsOn"/>: predict, the iterations, commit.</summary>

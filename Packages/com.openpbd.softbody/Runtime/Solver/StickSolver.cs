@@ -68,18 +68,8 @@ namespace OpenPbd.Solver
             for (int b = 0; b < parallelBatches; b++)
             {
                 int start = system.BatchStart(b), end = system.BatchStart(b + 1);
-                var job = new ProjectStickLanesJob
-                {
-                    Positions = system.Positions,
-                    Displacements = system.Displacements,
-                    InverseMasses = system.InverseMasses,
-                    Sticks = system.Sticks,
-                    Lambdas = system.Lambdas,
-                    Context = context,
-                    Start = start,
-                    End = end,
-                };
-                handle = IJobParallelForExtensions.Schedule(job, ProjectStickLanesJob.Groups(start, end), InnerLoopBatchCount / StickLaneProjection.Lanes, handle);
+                handle = IJobParallelForExtensions.Schedule(ProjectStickLanesJob.Over(system, context, start, end), ProjectStickLanesJob.Groups(start, end),
+                    InnerLoopBatchCount / StickLaneProjection.Lanes, handle);
             }
             if (system.LastBatchIsSequential)
                 handle = IJobExtensions.Schedule(ProjectSticksJob.Over(system, context, system.BatchStart(system.BatchCount - 1), system.StickCount), handle);
