@@ -145,8 +145,7 @@ namespace OpenPbd.Cli
                 var context = new SubstepContext { H = BenchProblems.H, InvH = 1f / BenchProblems.H, HPrevious = BenchProblems.H, Iterations = 1, Mode = mode };
                 void Sweep()
                 {
-                    if (mode == SolverMode.Sequential) solver.Schedule(system, context, default).Complete();
-                    else if (kernel == Kernel.ScalarReference) ScalarBatches(system, context);
+                    if (mode == SolverMode.Colored && kernel == Kernel.ScalarReference) ScalarBatches(system, context);
                     else solver.Schedule(system, context, default).Complete();
                 }
                 Sweep();

@@ -18,19 +18,19 @@ namespace OpenPbd.Cli
             var rest = lattice.Particles.ConvertAll(p => p.Position);
             using var handles = new SkinHandles(rest, lattice.Sticks);
             Console.WriteLine($"skinning: {vertices.Length} vertices on {handles.Count} particles ({lattice.Sticks.Count} sticks)");
-            double bindMs = SkinBenchProblem.MedianMs(() => SkinBinding.Bind(vertices, rest), seconds);
+            double bindMs = BenchTiming.MedianMs(() => SkinBinding.Bind(vertices, rest), seconds);
             Console.WriteLine($"  bind (KNN, K = 4):  {bindMs,9:F1} ms");
             using var mesh = new SkinnedMesh(vertices, normals, handles);
             using var positions = new NativeArray<float3>(handles.Count, Allocator.Persistent);
             int frame = 0;
-            double updateMs = SkinBenchProblem.MedianMs(() =>
+            double updateMs = BenchTiming.MedianMs(() =>
             {
                 SkinBenchProblem.Pose(handles.RestPositions, positions, frame++);
                 handles.Update(positions);
             }, seconds);
-            double poseMs = SkinBenchProblem.MedianMs(() => SkinBenchProblem.Pose(handles.RestPositions, positions, frame++), seconds);
+            double poseMs = BenchTiming.MedianMs(() => SkinBenchProblem.Pose(handles.RestPositions, positions, frame++), seconds);
             Console.WriteLine($"  handle update:      {(updateMs - poseMs) * 1e6 / handles.Count,9:F1} ns per handle (rotation extraction, warm start, all threads)");
-            double skinMs = SkinBenchProblem.MedianMs(() => mesh.Skin(handles), seconds);
+            double skinMs = BenchTiming.MedianMs(() => mesh.Skin(handles), seconds);
             Console.WriteLine($"  CPU LBS:            {vertices.Length / skinMs / 1e3,9:F1} M vertices/s (positions and normals, all threads)");
             Console.WriteLine();
             Console.WriteLine("rotation extraction, A = R S (stretch 0.5..2), warm start 5 degrees from R: error and cost per call");
@@ -66,7 +66,7 @@ namespace OpenPbd.Cli
                 float4 d = math.mul(math.conjugate(work[i]), exact[i]).value;
                 worst = math.max(worst, 2f * math.asin(math.min(1f, math.length(d.xyz))));
             }
-            double ms = SkinBenchProblem.MedianMs(() =>
+            double ms = BenchTiming.MedianMs(() =>
             {
                 Array.Copy(start, work, n);
                 for (int i = 0; i < n; i++)

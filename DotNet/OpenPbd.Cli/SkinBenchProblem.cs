@@ -63,21 +63,5 @@ namespace OpenPbd.Cli
             }
         }
 
-        /// <summary>Median of 5 timings of <paramref name="run"/> repeated for about seconds / 5, in ms per run.</summary>
-        public static double MedianMs(Action run, float seconds)
-        {
-            run();
-            var samples = new double[5];
-            var clock = new System.Diagnostics.Stopwatch();
-            for (int s = 0; s < samples.Length; s++)
-            {
-                clock.Restart();
-                int reps = 0;
-                do { run(); reps++; } while (clock.Elapsed.TotalSeconds < seconds / samples.Length);
-                samples[s] = clock.Elapsed.TotalMilliseconds / reps;
-            }
-            Array.Sort(samples);
-            return samples[2];
-        }
     }
 }

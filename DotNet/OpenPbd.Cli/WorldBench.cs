@@ -1,6 +1,5 @@
 using System;
 using System.Collections.Generic;
-using System.Diagnostics;
 using System.IO;
 using OpenPbd.Assets;
 using OpenPbd.Components;
@@ -83,22 +82,7 @@ namespace OpenPbd.Cli
         static double Measure(float seconds)
         {
             for (int i = 0; i < 20; i++) PlayerLoop.RunFrame();
-            var clock = Stopwatch.StartNew();
-            int frames = 0;
-            while (clock.Elapsed.TotalSeconds < seconds / 10) { PlayerLoop.RunFrame(); frames++; }
-            frames = Math.Max(1, frames * 2);
-            var samples = new double[5];
-            long allocated = GC.GetTotalAllocatedBytes(false);
-            for (int s = 0; s < samples.Length; s++)
-            {
-                clock.Restart();
-                for (int i = 0; i < frames; i++) PlayerLoop.RunFrame();
-                samples[s] = clock.Elapsed.TotalMilliseconds / frames;
-            }
-            Array.Sort(samples);
-            if (Environment.GetEnvironmentVariable("OPENPBD_BENCH_SAMPLES") == "1")
-                Console.WriteLine("    samples: " + string.Join(" ", Array.ConvertAll(samples, x => x.ToString("F2"))) + $", {(GC.GetTotalAllocatedBytes(false) - allocated) / (5.0 * frames):F0} bytes per frame");
-            return samples[2];
+            return BenchTiming.MedianMs(PlayerLoop.RunFrame, seconds);
         }
     }
 }

@@ -1,0 +1,31 @@
+using System;
+using System.Diagnostics;
+
+namespace OpenPbd.Cli
+{
+    /// <summary>The benches' timing: a median of samples, each a run repeated for a share of the time given.</summary>
+    static class BenchTiming
+    {
+        /// <summary>
+        /// Median of 5 timings of <paramref name="run"/> repeated for about seconds / 5 each (after one untimed run), in ms
+        /// per run. With the environment variable OPENPBD_BENCH_SAMPLES=1 every sample is printed too.
+        /// </summary>
+        public static double MedianMs(Action run, float seconds)
+        {
+            run();
+            var samples = new double[5];
+            var clock = new Stopwatch();
+            for (int s = 0; s < samples.Length; s++)
+            {
+                clock.Restart();
+                int reps = 0;
+                do { run(); reps++; } while (clock.Elapsed.TotalSeconds < seconds / samples.Length);
+                samples[s] = clock.Elapsed.TotalMilliseconds / reps;
+            }
+            Array.Sort(samples);
+            if (Environment.GetEnvironmentVariable("OPENPBD_BENCH_SAMPLES") == "1")
+                Console.WriteLine("    samples (ms): " + string.Join(" ", Array.ConvertAll(samples, x => x.ToString("F3", System.Globalization.CultureInfo.InvariantCulture))));
+            return samples[2];
+        }
+    }
+}
