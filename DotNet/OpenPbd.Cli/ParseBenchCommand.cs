@@ -63,8 +63,9 @@ namespace OpenPbd.Cli
         /// <summary>
         /// The first read measures memory: the growth of the process's peak resident set over the read (Linux: VmHWM, reset
         /// first; elsewhere the peak working set), against the native bytes of the simulation built from the result
-        /// (<see cref="Dynamics.VerletParticleSystem.NativeBytes"/>). Then reads until <paramref name="seconds"/> pass, at
-        /// least 3 times: the median MB/s of the file size over the read time.
+        /// (<see cref="Dynamics.VerletParticleSystem.NativeBytes"/>). Then rounds until <paramref name="seconds"/> pass, at
+        /// least 3: each a read and a pass of Newtonsoft's tokenizer alone, from a collected heap; the median and best MB/s
+        /// of each, and the median of the rounds' tokenizer / read time ratios.
         /// </summary>
         static int RunJson(string path, float seconds)
         {
@@ -91,32 +92,46 @@ namespace OpenPbd.Cli
             Console.WriteLine($"first read {first:F2} s ({bytes / first / 1e6:F1} MB/s), peak memory +{peak / 1e6:F0} MB " +
                               $"({(linux ? "VmHWM" : "peak working set")}) = {(double)peak / native:F2}x the native state, {allocated / 1e6:F0} MB allocated");
             read = null;
-            foreach (var (name, work) in new (string, Action)[]
-                     {
-                         ("read", () => ParticleConfigReader.ReadFile(path)),
-                         ("JsonTextReader", () => Tokens(path)),
-                     })
+            // Rounds of one read and one tokenizer pass, back to back, so that both see the same machine: on a shared
+            // machine whose speed changes from one second to the next, the ratio within a round is the steady figure.
+            var reads = new List<double>();
+            var tokens = new List<double>();
+            var ratios = new List<double>();
+            double readCpu = 0, readWall = 0;
+            var total = Stopwatch.StartNew();
+            using var process = Process.GetCurrentProcess();
+            while (reads.Count < 3 || total.Elapsed.TotalSeconds < seconds)
             {
-                var wall = new List<double>();
-                var cpu = new List<double>();
-                var total = Stopwatch.StartNew();
-                using var process = Process.GetCurrentProcess();
-                while (wall.Count < 3 || total.Elapsed.TotalSeconds < seconds)
-                {
-                    process.Refresh();
-                    var cpuBefore = process.TotalProcessorTime;
-                    clock.Restart();
-                    work();
-                    wall.Add(bytes / clock.Elapsed.TotalSeconds / 1e6);
-                    process.Refresh();
-                    cpu.Add(bytes / (process.TotalProcessorTime - cpuBefore).TotalSeconds / 1e6);
-                }
-                wall.Sort();
-                cpu.Sort();
-                Console.WriteLine($"{name,-16} {wall[wall.Count / 2],8:F1} MB/s, {cpu[cpu.Count / 2],8:F1} MB per CPU second (medians of {wall.Count})");
+                GC.Collect(); // each read starts from a collected heap, as a load does
+                process.Refresh();
+                var cpuBefore = process.TotalProcessorTime;
+                clock.Restart();
+                ParticleConfigReader.ReadFile(path);
+                double readSeconds = clock.Elapsed.TotalSeconds;
+                process.Refresh();
+                readCpu += (process.TotalProcessorTime - cpuBefore).TotalSeconds;
+                readWall += readSeconds;
+                GC.Collect();
+                clock.Restart();
+                Tokens(path);
+                double tokenSeconds = clock.Elapsed.TotalSeconds;
+                reads.Add(bytes / readSeconds / 1e6);
+                tokens.Add(bytes / tokenSeconds / 1e6);
+                ratios.Add(tokenSeconds / readSeconds);
             }
-            Console.WriteLine("(JsonTextReader: Newtonsoft's tokenizer alone over the same file, the floor of any reader built on it)");
+            Console.WriteLine($"read             {Median(reads),8:F1} MB/s median, {reads.Max(),6:F1} best of {reads.Count} " +
+                              $"({bytes * reads.Count / readCpu / 1e6:F1} MB per CPU second, {readCpu / readWall:P0} of the wall time on CPU)");
+            Console.WriteLine($"JsonTextReader   {Median(tokens),8:F1} MB/s median, {tokens.Max(),6:F1} best");
+            Console.WriteLine($"read / tokenizer {Median(ratios),8:F2} median of the rounds' ratios (min {ratios.Min():F2}, max {ratios.Max():F2})");
+            Console.WriteLine("(JsonTextReader: Newtonsoft's tokenizer alone over the same file, right after each read: the floor of any reader built on it)");
             return 0;
+        }
+
+        static double Median(List<double> values)
+        {
+            var sorted = values.OrderBy(v => v).ToList();
+            int n = sorted.Count;
+            return n % 2 == 1 ? sorted[n / 2] : 0.5 * (sorted[n / 2 - 1] + sorted[n / 2]);
         }
 
         static void Tokens(string path)
