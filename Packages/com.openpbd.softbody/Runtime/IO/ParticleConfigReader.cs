@@ -63,6 +63,11 @@ namespace OpenPbd.IO
             {
                 try { ReadRoot(cursor, messages, config); }
                 catch (JsonSyntaxException e) { messages.Error(e.Path, e.Line, e.Column, e.Message); }
+                catch (JsonReaderException e)
+                {
+                    var syntax = cursor.Syntax(e);
+                    messages.Error(syntax.Path, syntax.Line, syntax.Column, syntax.Message);
+                }
             }
             return messages.Result(config);
         }
@@ -159,6 +164,11 @@ namespace OpenPbd.IO
             catch (JsonSyntaxException e)
             {
                 messages.Error("", e.Line, e.Column, $"content after the root object, which ends at line {endLine}, column {endColumn}");
+            }
+            catch (JsonReaderException e)
+            {
+                var syntax = cursor.Syntax(e);
+                messages.Error("", syntax.Line, syntax.Column, $"content after the root object, which ends at line {endLine}, column {endColumn}");
             }
         }
     }

@@ -71,7 +71,7 @@ namespace OpenPbd.IO.Json
         }
 
         readonly CountingReader m_Text;
-        readonly JsonTextReader m_Reader;
+        readonly Tokenizer m_Reader;
         readonly Level[] m_Levels = new Level[MaxDepth + 2];
         int m_Depth;
         bool m_SawComment;
@@ -79,7 +79,7 @@ namespace OpenPbd.IO.Json
         public JsonCursor(TextReader text, long totalBytes, Func<long> bytesRead, Action<long, long> progress, JsonNameTable names)
         {
             m_Text = new CountingReader(text, totalBytes, bytesRead, progress);
-            m_Reader = new JsonTextReader(m_Text)
+            m_Reader = new Tokenizer(m_Text)
             {
                 MaxDepth = MaxDepth,
                 DateParseHandling = DateParseHandling.None,
@@ -89,11 +89,10 @@ namespace OpenPbd.IO.Json
         }
 
         JsonToken m_Token;
-        object m_Value;
 
-        /// <summary>The current token and its value (kept here: the reader's are virtual calls).</summary>
+        /// <summary>The current token (kept here: at the end of the text it is None) and its value (the tokenizer's, a field read: <see cref="Tokenizer"/> is sealed).</summary>
         public JsonToken Token => m_Token;
-        public object Value => m_Value;
+        public object Value => m_Reader.Value;
         public int Line => m_Reader.LineNumber;
         public int Column => m_Reader.LinePosition;
 
@@ -101,40 +100,49 @@ namespace OpenPbd.IO.Json
         public bool TextWasEmpty => m_Text.CharsRead == 0;
         public bool SawComment => m_SawComment;
 
-        /// <summary>Moves to the next token that is not a comment; false at the end of the text after the root value.</summary>
+        /// <summary>
+        /// Moves to the next token that is not a comment; false at the end of the text after the root value. Malformed
+        /// text throws Newtonsoft's <see cref="JsonReaderException"/>: the caller turns it into a located message with
+        /// <see cref="Syntax"/> (no try region here, which would keep this hot loop's locals in memory).
+        /// </summary>
         public bool Read()
         {
-            var token = JsonToken.None;
-            try
-            {
-                while (m_Reader.Read() && (token = m_Reader.TokenType) == JsonToken.Comment)
-                {
-                    m_SawComment = true;
-                    token = JsonToken.None;
-                }
-            }
-            catch (JsonReaderException e)
-            {
-                if (m_Text.SawEnd) throw Truncated(e.Message.StartsWith("Unterminated string", StringComparison.Ordinal) ? "string" : null);
-                string what = e.Message.Contains("MaxDepth") ? $"nested deeper than {MaxDepth} levels" : FirstSentence(e.Message);
-                throw new JsonSyntaxException(e.Path ?? "", e.LineNumber, e.LinePosition, "invalid JSON: " + what);
-            }
+            if (!m_Reader.Read()) return End();
+            var token = m_Reader.TokenType;
+            if (token == JsonToken.Comment && (token = SkipComments()) == JsonToken.None) return End();
             m_Token = token;
-            if (token == JsonToken.None)
-            {
-                m_Value = null;
-                if (m_Depth > 0) throw Truncated(null);
-                m_Text.Finish();
-                return false;
-            }
             // Newtonsoft also reads JavaScript that is not JSON: a constructor "new Date(1)", "undefined".
-            if (token == JsonToken.StartConstructor || token == JsonToken.EndConstructor)
-                throw new JsonSyntaxException(Path, m_Reader.LineNumber, m_Reader.LinePosition, "invalid JSON: a constructor (new Name(...)) is JavaScript, not JSON");
-            if (token == JsonToken.Undefined)
-                throw new JsonSyntaxException(Path, m_Reader.LineNumber, m_Reader.LinePosition, "invalid JSON: undefined is JavaScript, not JSON (use null or leave the property out)");
-            m_Value = m_Reader.Value;
+            if (token == JsonToken.StartConstructor || token == JsonToken.EndConstructor || token == JsonToken.Undefined) throw NotJson(token);
             Track();
             return true;
+        }
+
+        JsonToken SkipComments()
+        {
+            m_SawComment = true;
+            while (m_Reader.Read())
+                if (m_Reader.TokenType != JsonToken.Comment) return m_Reader.TokenType;
+            return JsonToken.None;
+        }
+
+        bool End()
+        {
+            m_Token = JsonToken.None;
+            if (m_Depth > 0) throw Truncated(null);
+            m_Text.Finish();
+            return false;
+        }
+
+        JsonSyntaxException NotJson(JsonToken token) => new JsonSyntaxException(Path, m_Reader.LineNumber, m_Reader.LinePosition, token == JsonToken.Undefined
+            ? "invalid JSON: undefined is JavaScript, not JSON (use null or leave the property out)"
+            : "invalid JSON: a constructor (new Name(...)) is JavaScript, not JSON");
+
+        /// <summary>The located message for malformed text that <see cref="Read"/> threw: where the text ends inside what, when it was cut short.</summary>
+        public JsonSyntaxException Syntax(JsonReaderException e)
+        {
+            if (m_Text.SawEnd) return Truncated(e.Message.StartsWith("Unterminated string", StringComparison.Ordinal) ? "string" : null);
+            string what = e.Message.Contains("MaxDepth") ? $"nested deeper than {MaxDepth} levels" : FirstSentence(e.Message);
+            return new JsonSyntaxException(e.Path ?? "", e.LineNumber, e.LinePosition, "invalid JSON: " + what);
         }
 
         void Track()
@@ -142,7 +150,7 @@ namespace OpenPbd.IO.Json
             switch (m_Token)
             {
                 case JsonToken.PropertyName:
-                    m_Levels[m_Depth - 1].Name = (string)m_Value;
+                    m_Levels[m_Depth - 1].Name = (string)m_Reader.Value;
                     return;
                 case JsonToken.EndObject:
                 case JsonToken.EndArray:
@@ -257,6 +265,16 @@ namespace OpenPbd.IO.Json
         }
 
         public void Dispose() => ((IDisposable)m_Reader).Dispose();
+
+        /// <summary>
+        /// Newtonsoft's tokenizer as a sealed type, so that the cursor's calls (three per token: Read, TokenType, Value)
+        /// are direct and its small getters inline, where calls through <see cref="JsonTextReader"/> stay virtual
+        /// without a profile-guided JIT (Unity's Mono and IL2CPP, the harness's benchmarks).
+        /// </summary>
+        sealed class Tokenizer : JsonTextReader
+        {
+            public Tokenizer(TextReader text) : base(text) { }
+        }
 
         /// <summary>
         /// Passes the text through, noting whether its end was reached and how many characters were read, and reports

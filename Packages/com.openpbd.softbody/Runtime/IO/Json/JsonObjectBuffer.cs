@@ -280,6 +280,9 @@ namespace OpenPbd.IO.Json
         /// <summary>The value of <paramref name="key"/> (valid when <see cref="Has"/>).</summary>
         public ref readonly Value this[string key] => ref m_Values[IndexOf(key)];
 
+        /// <summary>The value of key number <paramref name="key"/> (valid when <see cref="Given"/> has its bit).</summary>
+        public ref readonly Value ValueAt(int key) => ref m_Values[key];
+
         public ref readonly Value ArrayItem(in Value array, int i) => ref m_Items[array.First + i];
         public ref readonly Value SubItem(in Value item, int i) => ref m_SubItems[item.First + i];
 

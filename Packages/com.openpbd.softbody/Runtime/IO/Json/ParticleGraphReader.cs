@@ -113,8 +113,12 @@ namespace OpenPbd.IO.Json
         /// <summary>Reads the sticks array (the cursor on its StartArray, left on its EndArray).</summary>
         public void ReadSticks(JsonCursor cursor) => m_Stick.ReadEach(cursor, "sticks", "stick", ReadStick);
 
+        /// <summary>The keys of a stick's ends in <see cref="StickKeys"/>.</summary>
+        const int StickA = 0, StickB = 1;
+
         void ReadStick(JsonObjectBuffer s, int index)
         {
+            if (s.Given == EndsOnly && TryAddEndsOnly(s)) return;
             int errors = m_Messages.ErrorCount;
             string a = s.Id("a"), b = s.Id("b");
             float? compliance = null, stiffness = null, damping = null, rest = null;
@@ -153,6 +157,27 @@ namespace OpenPbd.IO.Json
             };
             if (m_ParticlesRead) Add(pending);
             else (m_Pending ??= new List<PendingStick>()).Add(pending);
+        }
+
+        /// <summary>
+        /// The usual stick: only its ends, both ids of particles read before it and accepted, apart. It is added as
+        /// <see cref="Add"/> would add it, without the general path's bookkeeping (a test holds the two equal); any other
+        /// stick, and any stick the general path would report, returns false and goes that way.
+        /// </summary>
+        bool TryAddEndsOnly(JsonObjectBuffer s)
+        {
+            if (!m_ParticlesRead || m_ParticlesUnusable || m_Rejected.Count != 0) return false;
+            ref readonly var atA = ref s.ValueAt(StickA);
+            ref readonly var atB = ref s.ValueAt(StickB);
+            if (atA.Token != JsonToken.String || atB.Token != JsonToken.String) return false;
+            if (!m_Ids.TryGetIndex(atA.Text, out int a) || !m_Ids.TryGetIndex(atB.Text, out int b) || a == b) return false;
+            float rest = math.distance(m_Config.Particles[a].Position, m_Config.Particles[b].Position);
+            if (rest == 0f) return false;
+            m_Config.Sticks.Add(new Stick
+            {
+                A = a, B = b, RestLength = rest, Compliance = float.NaN, Stiffness = float.NaN, Damping = float.NaN, Kind = NoKind,
+            });
+            return true;
         }
 
         void ResolvePending()

@@ -1,3 +1,4 @@
+using System;
 using System.Collections.Generic;
 using System.Globalization;
 using System.IO;
@@ -251,6 +252,71 @@ namespace OpenPbd.Editor.Tests.IO
             Assert.That(Defaults, Does.Contain(find), "fixture");
             var r = Read(Doc(Head, Defaults.Replace(find, replace), Particles, Sticks));
             Assert.That(r.Errors.Select(Unpack), Is.EqualTo(new[] { (path, message) }));
+        }
+
+        /// <summary>
+        /// A stick that gives only its ends takes a shorter path than one that gives more. Every stick given a null damping
+        /// as well (the same stick) takes the general one: both reads must agree on every stick and every message, over
+        /// ids that follow the "p0, p1, ..." pattern and ids that do not, sticks before and after the particles, and a
+        /// coincident pair; and, in a file that fails, on the errors and warnings of a stick joining a particle to itself,
+        /// an unknown id, an integer id and a rejected particle's stick.
+        /// </summary>
+        [TestCase("p", false)]
+        [TestCase("n", true)]
+        public void AStickGivingOnlyItsEndsReadsAsTheGeneralPathReadsIt(string prefix, bool shuffledIds)
+        {
+            var random = new System.Random(7);
+            const int count = 60;
+            var ids = Enumerable.Range(0, count).Select(i => prefix + i.ToString(CultureInfo.InvariantCulture)).ToArray();
+            if (shuffledIds) ids = ids.OrderBy(_ => random.Next()).ToArray();
+            string Particles(bool rejectOne)
+            {
+                var sb = new StringBuilder("\"particles\": [\n");
+                for (int i = 0; i < count; i++)
+                {
+                    // Particles 10 and 11 coincide; particle 20 may be rejected (a negative radius).
+                    double x = i == 11 ? 10 : i, y = i == 10 || i == 11 ? 0.25 : random.NextDouble();
+                    string radius = rejectOne && i == 20 ? ", \"radius\": -1" : "";
+                    sb.Append(FormattableString.Invariant($"  {{ \"id\": \"{ids[i]}\", \"position\": [{x}, {y}, 0]{radius} }}{(i + 1 < count ? "," : "")}\n"));
+                }
+                return sb.Append("]").ToString();
+            }
+            string Id(int i) => "\"" + ids[i] + "\"";
+            var ends = new List<(string a, string b)>();
+            for (int i = 0; i < 150; i++)
+            {
+                int a = random.Next(count), b = (a + 1 + random.Next(count - 1)) % count;
+                if (a != 20 && b != 20) ends.Add((Id(a), Id(b)));
+            }
+            ends.Add((Id(10), Id(11)));
+            var faults = new List<(string a, string b)> { (Id(3), Id(3)), (Id(4), "\"nobody\""), (Id(20), Id(5)), (Id(6), "7") };
+            string Sticks(IEnumerable<(string a, string b)> list, string extra) =>
+                "\"sticks\": [\n" + string.Join(",\n", list.Select(e => $"  {{ \"a\": {e.a}, \"b\": {e.b}{extra} }}")) + "\n]";
+
+            foreach (bool particlesFirst in new[] { true, false })
+            {
+                foreach (bool faulty in new[] { false, true })
+                {
+                    string particles = Particles(faulty);
+                    var list = faulty ? ends.Concat(faults) : ends;
+                    string Document(string extra) => particlesFirst
+                        ? Doc(Head, Defaults, particles, Sticks(list, extra))
+                        : Doc(Head, Defaults, Sticks(list, extra), particles);
+                    var shortPath = Read(Document(""));
+                    var general = Read(Document(", \"damping\": null"));
+                    Assert.That(shortPath.Errors.Select(m => m.ToString()), Is.EqualTo(general.Errors.Select(m => m.ToString())));
+                    Assert.That(shortPath.Warnings.Select(m => m.ToString()), Is.EqualTo(general.Warnings.Select(m => m.ToString())));
+                    Assert.That(shortPath.Warnings.Any(m => m.Message.StartsWith("zero-length stick")), Is.True, "fixture: the coincident pair");
+                    if (faulty)
+                    {
+                        Assert.That(shortPath.Errors.Count, Is.EqualTo(4), "fixture: the radius, the stick to itself, the unknown and the integer id");
+                        continue;
+                    }
+                    Assert.That(shortPath.Config.Sticks.Count, Is.EqualTo(ends.Count));
+                    Assert.That(shortPath.Config.Sticks.Select(s => (s.A, s.B, s.RestLength, s.Compliance, s.Stiffness, s.Damping, s.Kind, s.Model)),
+                        Is.EqualTo(general.Config.Sticks.Select(s => (s.A, s.B, s.RestLength, s.Compliance, s.Stiffness, s.Damping, s.Kind, s.Model))));
+                }
+            }
         }
     }
 }
