@@ -4,7 +4,6 @@ using NUnit.Framework;
 using Unity.Collections;
 using Unity.Collections.LowLevel.Unsafe;
 using Unity.Jobs;
-using Unity.Jobs.LowLevel.Unsafe;
 using UnityEngine;
 using UnityEngine.TestTools;
 using UnityEngine.TestTools.Harness;
@@ -85,9 +84,7 @@ namespace OpenPbd.Shims.Tests
             Assert.That(e.Message, Is.EqualTo("The previously scheduled job JobSafetyTests:Fill writes to the Unity.Collections.NativeArray`1[System.Int32] Fill.Values. " +
                 "You must call JobHandle.Complete() on the job JobSafetyTests:Fill, before you can read from the Unity.Collections.NativeArray`1[System.Int32] safely."));
             JobHandle.ScheduleBatchedJobs();
-            var clock = System.Diagnostics.Stopwatch.StartNew();
-            while (!h.IsCompleted && JobsUtility.JobWorkerCount > 0 && clock.ElapsedMilliseconds < 10000) System.Threading.Thread.Yield();
-            Assert.That(h.IsCompleted, Is.EqualTo(JobsUtility.JobWorkerCount > 0), "the job ran on a worker (without workers, only Complete runs it)");
+            Assert.That(h.IsCompleted, Is.True, "the job ran");
             Assert.Throws<InvalidOperationException>(() => values[0] = 1, "but only Complete gives the array back");
             Assert.Throws<InvalidOperationException>(() => values.Dispose(), "nor may it be deallocated");
             h.Complete();

@@ -24,8 +24,8 @@ namespace Unity.Jobs
     static class JobGraph
     {
         static readonly object s_Lock = new object();
-        static JobRecord[] s_Window = new JobRecord[64];    // the window's records, in schedule order
-        static int s_Count;
+        static JobRecord[] s_Queue;
+        static int s_Start;
         static int[] s_Ready = new int[64];                 // min-heap of window indices: ready jobs with unclaimed units
         static int s_ReadyCount;
         static int s_Remaining;                             // jobs of the window not yet finished
@@ -35,45 +35,15 @@ namespace Unity.Jobs
         /// <summary>Executes queue[start, start + count) on this thread and the workers; returns when all ran.</summary>
         internal static void Execute(JobRecord[] queue, int start, int count)
         {
-            long units = Prepare(queue, start, count);
-            int workers = (int)Math.Min(JobsUtility.JobWorkerCount, units - 1);
-            if (workers > 0) JobWorkers.RunGraph(workers);
-            else Drain();
-            Clear();
-        }
-
-        /// <summary>
-        /// Starts queue[start, start + count) on the workers and returns at once, as Unity's ScheduleBatchedJobs does (the
-        /// caller copies nothing: the window keeps its records); <see cref="Join"/> waits for it. Needs a worker.
-        /// </summary>
-        internal static void Start(JobRecord[] queue, int start, int count)
-        {
-            long units = Prepare(queue, start, count);
-            JobWorkers.StartGraph((int)Math.Max(1, Math.Min(JobsUtility.JobWorkerCount, units)));
-        }
-
-        /// <summary>The calling thread helps run the started window until every job of it ran.</summary>
-        internal static void Join()
-        {
-            Drain();
-            JobWorkers.WaitGraph();
-            Clear();
-        }
-
-        /// <summary>The window's record <paramref name="i"/> (schedule order), for the scheduler's pass after it ran.</summary>
-
-        static long Prepare(JobRecord[] queue, int start, int count)
-        {
-            if (s_Window.Length < count) Array.Resize(ref s_Window, Math.Max(count, s_Window.Length * 2));
-            Array.Copy(queue, start, s_Window, 0, count);
-            s_Count = count;
+            s_Queue = queue;
+            s_Start = start;
             if (s_Ready.Length < count) Array.Resize(ref s_Ready, Math.Max(count, s_Ready.Length * 2));
             s_ReadyCount = 0;
             s_Remaining = count;
             long units = 0;
             for (int i = 0; i < count; i++)
             {
-                JobRecord r = s_Window[i];
+                JobRecord r = queue[start + i];
                 r.WindowIndex = i;
                 r.Units = r.UnitCount;
                 r.UnitsClaimed = 0;
@@ -89,9 +59,9 @@ namespace Unity.Jobs
                 }
                 if (r is ITransformFence transforms)
                     for (int j = 0; j < i; j++)
-                        if (s_Window[j] is ITransformFence earlier && !s_Window[j].Executed && earlier.Overlaps(transforms))
+                        if (queue[start + j] is ITransformFence earlier && !queue[start + j].Executed && earlier.Overlaps(transforms))
                         {
-                            s_Window[j].AddDependent(r);
+                            queue[start + j].AddDependent(r);
                             r.PendingDependencies++;
                         }
                 // Ready now: its dependents come later in the window, and see it Executed if it has no work.
@@ -99,25 +69,23 @@ namespace Unity.Jobs
                 if (r.Units == 0) Finish(r);
                 else Push(i);
             }
-            return units;
-        }
-
-        static void Clear()
-        {
-            for (int i = 0; i < s_Count; i++)
+            int workers = (int)Math.Min(JobsUtility.JobWorkerCount, units - 1);
+            if (workers > 0) JobWorkers.RunGraph(workers);
+            else Drain();
+            for (int i = 0; i < count; i++)
             {
-                JobRecord r = s_Window[i];
+                JobRecord r = queue[start + i];
                 Array.Clear(r.Dependents, 0, r.DependentCount);
                 r.DependentCount = 0;
-                s_Window[i] = null;
             }
-            s_Count = 0;
+            s_Queue = null;
         }
 
         /// <summary>Takes and runs units of ready jobs until the window is done (the kicking thread and each woken worker).</summary>
         internal static void Drain()
         {
-            JobRecord[] window = s_Window;
+            JobRecord[] queue = s_Queue;
+            int start = s_Start;
             while (true)
             {
                 JobRecord r;
@@ -131,7 +99,7 @@ namespace Unity.Jobs
                         Monitor.Wait(s_Lock);
                         s_Waiting--;
                     }
-                    r = window[s_Ready[0]];
+                    r = queue[start + s_Ready[0]];
                     unit = r.UnitsClaimed++;
                     if (r.UnitsClaimed == r.Units) Pop();
                 }
@@ -140,9 +108,9 @@ namespace Unity.Jobs
                     try { r.ExecuteUnit(unit); }
                     catch (Exception e) { Interlocked.CompareExchange(ref r.JobError, e, null); }
                     if (Interlocked.Decrement(ref r.UnitsLeft) != 0) break;
+                    r.Executed = true;
                     try { r.DeallocateContainers(); }
                     catch (Exception e) { Interlocked.CompareExchange(ref r.JobError, e, null); }
-                    Volatile.Write(ref r.Executed, true); // last: the main thread's IsCompleted may read it while the window runs
                     JobRecord next = ChainSuccessor(r);
                     if (next != null)
                     {

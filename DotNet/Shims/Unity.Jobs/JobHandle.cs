@@ -18,8 +18,8 @@ namespace Unity.Jobs
 
         public void Complete() => JobScheduler.Complete(this);
 
-        /// <summary>Starts every scheduled job on the worker threads and returns at once (without workers, they run at Complete; see JobScheduler).</summary>
-        public static void ScheduleBatchedJobs() => JobScheduler.Kick();
+        /// <summary>Starts every scheduled job (here: runs them, independent ones at once, on the calling thread and the workers, and returns when all ran; see JobScheduler).</summary>
+        public static void ScheduleBatchedJobs() => JobScheduler.ExecuteThrough(long.MaxValue);
 
         public static void CompleteAll(ref JobHandle job0, ref JobHandle job1)
         {

@@ -5,17 +5,16 @@ using Unity.Jobs.LowLevel.Unsafe;
 namespace Unity.Jobs
 {
     /// <summary>
-    /// Harness-only: the job queue. As in Unity, Schedule only queues a job; JobHandle.ScheduleBatchedJobs starts every
-    /// queued job on the workers and returns at once (<see cref="Kick"/>), and a Complete runs the queued jobs up to the
-    /// completed one (joining a started window first); they run as Unity's job system runs them (Unity manual, "Job
+    /// Harness-only: the job queue. As in Unity, Schedule only queues a job; JobHandle.ScheduleBatchedJobs or a Complete
+    /// kicks the queued jobs (up to the completed one), which then run as Unity's job system runs them (Unity manual, "Job
     /// system overview": worker threads take jobs from the queue, and the main thread helps while it waits in Complete;
     /// "Job dependencies": a job starts only once the jobs it depends on are done): the window of kicked jobs is executed
     /// as a dependency graph by the calling thread and <see cref="JobsUtility.JobWorkerCount"/> worker threads
     /// (<see cref="JobGraph"/>), so independent jobs run at the same time and the batches of independent parallel jobs
     /// interleave. A window that cannot overlap (one job, a linear chain, or no workers) runs in schedule order on the
-    /// calling thread, a parallel job's batches also on the workers (<see cref="JobWorkers.Run"/>). One window runs at a
-    /// time: the next kick, Complete or Run first waits for a started one, the main thread running its jobs meanwhile
-    /// (as Unity's main thread works while it waits).
+    /// calling thread, a parallel job's batches also on the workers (<see cref="JobWorkers.Run"/>). The kick returns once
+    /// every job of the window ran (Unity's ScheduleBatchedJobs returns at once; the shim has no concurrency between the
+    /// main thread and running jobs, see development.md).
     /// With ENABLE_UNITY_COLLECTIONS_CHECKS, Schedule checks each container the job holds as Unity's safety system does
     /// (which is what makes jobs that may run at the same time free of conflicts), and until the job is completed the main
     /// thread may not touch what it writes, nor write what it reads. Schedule, Complete and Run are main-thread calls
@@ -90,55 +89,9 @@ namespace Unity.Jobs
 
         static bool IsLive(JobHandle h) => h.m_Record != null && h.m_Record.Version == h.m_Version;
 
-        /// <summary>The window ScheduleBatchedJobs started on the workers, running or ran but not yet joined (schedule order).</summary>
-        static JobRecord[] s_Started = new JobRecord[64];
-        static int s_StartedCount;
-
-        /// <summary>
-        /// JobHandle.ScheduleBatchedJobs: hands every queued job to the workers as one window and returns at once, as Unity
-        /// does, so the main thread goes on (scheduling more) while they run. Without workers nothing runs until a
-        /// Complete, where the main thread runs the jobs, as in Unity with no worker threads.
-        /// </summary>
-        internal static void Kick()
-        {
-            CheckMainThread();
-            Join();
-            int count = s_Tail - s_Head;
-            if (count == 0 || JobsUtility.JobWorkerCount == 0) return;
-            if (s_Started.Length < count) Array.Resize(ref s_Started, Math.Max(count, 2 * s_Started.Length));
-            Array.Copy(s_Queue, s_Head, s_Started, 0, count);
-            s_StartedCount = count;
-            JobGraph.Start(s_Queue, s_Head, count);
-            Array.Clear(s_Queue, s_Head, count);
-            s_Head = s_Tail = 0;
-        }
-
-        /// <summary>
-        /// Waits for the started window, the calling (main) thread running its jobs with the workers, then logs its jobs'
-        /// exceptions in schedule order. Every kick, Complete and Run does this first.
-        /// </summary>
-        static void Join()
-        {
-            if (s_StartedCount == 0) return;
-            t_InJob = true;
-            try { JobGraph.Join(); }
-            finally { t_InJob = false; }
-            for (int i = 0; i < s_StartedCount; i++)
-            {
-                JobRecord r = s_Started[i];
-                s_Started[i] = null;
-                Exception e = r.JobError;
-                if (e == null) continue;
-                r.JobError = null;
-                UnityEngine.Debug.LogException(e);
-            }
-            s_StartedCount = 0;
-        }
-
-        /// <summary>Runs every queued job up to and including the one with <paramref name="sequence"/> (after the started window).</summary>
+        /// <summary>Runs every queued job up to and including the one with <paramref name="sequence"/>.</summary>
         internal static void ExecuteThrough(long sequence)
         {
-            Join();
             int end = s_Head;
             while (end < s_Tail && s_Queue[end].Sequence <= sequence) end++;
             // A Run job (always the last of its window: Run completes it at once) executes on the calling thread.
@@ -201,7 +154,7 @@ namespace Unity.Jobs
             return true;
         }
 
-        internal static bool IsCompleted(JobHandle h) => !IsLive(h) || System.Threading.Volatile.Read(ref h.m_Record.Executed);
+        internal static bool IsCompleted(JobHandle h) => !IsLive(h) || h.m_Record.Executed;
 
         /// <summary>Runs the job and everything it depends on, then syncs them; rethrows the exception of a Run job.</summary>
         const string NestedCall = "Jobs can only be scheduled and completed from the main thread, not from inside a job.";

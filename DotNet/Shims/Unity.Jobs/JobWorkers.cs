@@ -14,8 +14,8 @@ namespace Unity.Jobs
     /// Harness-only: Unity's worker threads (<see cref="JobsUtility.JobWorkerCount"/> of them, started on first use; a
     /// worker is always "inside a job", so Schedule and Complete throw there). Either a parallel job's batches are taken in
     /// turn by the completing thread and up to JobWorkerCount workers (<see cref="Run"/>), or the kicking thread and the
-    /// workers execute a window of jobs as a dependency graph (<see cref="RunGraph"/>, or <see cref="StartGraph"/> and later
-    /// <see cref="WaitGraph"/> for a window kicked by ScheduleBatchedJobs); each returns when every woken worker is idle again. Nothing is allocated per job.
+    /// workers execute a window of jobs as a dependency graph (<see cref="RunGraph"/>); either call returns when every woken
+    /// worker is idle again. Nothing is allocated per job.
     /// </summary>
     static class JobWorkers
     {
@@ -30,24 +30,12 @@ namespace Unity.Jobs
         /// <summary>Wakes <paramref name="workers"/> workers to run <see cref="JobGraph.Drain"/> with the calling thread; returns once all left it.</summary>
         internal static void RunGraph(int workers)
         {
-            StartGraph(workers);
-            JobGraph.Drain();
-            WaitGraph();
-        }
-
-        /// <summary>Wakes <paramref name="workers"/> workers to run <see cref="JobGraph.Drain"/> and returns at once.</summary>
-        internal static void StartGraph(int workers)
-        {
             EnsureThreads();
             s_Graph = true;
             s_Active = workers;
             s_Done.Reset();
             s_Wake.Release(workers);
-        }
-
-        /// <summary>Returns once every worker woken by <see cref="StartGraph"/> left the graph.</summary>
-        internal static void WaitGraph()
-        {
+            JobGraph.Drain();
             s_Done.Wait();
             s_Graph = false;
         }
