@@ -119,19 +119,12 @@ namespace OpenPbd.Cli
                 tokens.Add(bytes / tokenSeconds / 1e6);
                 ratios.Add(tokenSeconds / readSeconds);
             }
-            Console.WriteLine($"read             {Median(reads),8:F1} MB/s median, {reads.Max(),6:F1} best of {reads.Count} " +
+            Console.WriteLine($"read             {BenchTiming.Median(reads),8:F1} MB/s median, {reads.Max(),6:F1} best of {reads.Count} " +
                               $"({bytes * reads.Count / readCpu / 1e6:F1} MB per CPU second, {readCpu / readWall:P0} of the wall time on CPU)");
-            Console.WriteLine($"JsonTextReader   {Median(tokens),8:F1} MB/s median, {tokens.Max(),6:F1} best");
-            Console.WriteLine($"read / tokenizer {Median(ratios),8:F2} median of the rounds' ratios (min {ratios.Min():F2}, max {ratios.Max():F2})");
+            Console.WriteLine($"JsonTextReader   {BenchTiming.Median(tokens),8:F1} MB/s median, {tokens.Max(),6:F1} best");
+            Console.WriteLine($"read / tokenizer {BenchTiming.Median(ratios),8:F2} median of the rounds' ratios (min {ratios.Min():F2}, max {ratios.Max():F2})");
             Console.WriteLine("(JsonTextReader: Newtonsoft's tokenizer alone over the same file, right after each read: the floor of any reader built on it)");
             return 0;
-        }
-
-        static double Median(List<double> values)
-        {
-            var sorted = values.OrderBy(v => v).ToList();
-            int n = sorted.Count;
-            return n % 2 == 1 ? sorted[n / 2] : 0.5 * (sorted[n / 2 - 1] + sorted[n / 2]);
         }
 
         static void Tokens(string path)

@@ -89,8 +89,8 @@ namespace OpenPbd.Cli
             Console.WriteLine($"particles   {sim.System.ParticleCount}   sticks {sim.System.StickCount}   pins {sim.System.Pins.Length}");
             Console.WriteLine($"frames      {frames} x {settings.Dt:G4} s, {settings.Substeps} substeps x {settings.Iterations} iterations, {settings.Mode}; simulated {sim.Time:G6} s");
             Console.WriteLine(projections > 0
-                ? $"time        median {Median(frameMs):F4} ms/frame, {1e6 * totalMs / projections:F1} ns per constraint projection"
-                : $"time        median {Median(frameMs):F4} ms/frame (no sticks or pins: no constraint projection to time)");
+                ? $"time        median {BenchTiming.Median(frameMs):F4} ms/frame, {1e6 * totalMs / projections:F1} ns per constraint projection"
+                : $"time        median {BenchTiming.Median(frameMs):F4} ms/frame (no sticks or pins: no constraint projection to time)");
             Console.WriteLine($"max strain  {maxStrain:G4}");
             Console.WriteLine($"energy      start {start.Total:G6} J, end {end.Total:G6} J, drift {drift:G4} J" +
                               (Math.Abs(start.Total) > 0 ? $" ({drift / Math.Abs(start.Total):P3})" : " (no relative drift: the start energy is 0)"));
@@ -107,14 +107,6 @@ namespace OpenPbd.Cli
             string folder = Path.GetDirectoryName(Path.GetFullPath(path));
             if (!Directory.Exists(folder)) throw new UsageException($"--report {path}: the folder {folder} does not exist");
             return path;
-        }
-
-        static double Median(double[] values)
-        {
-            var sorted = (double[])values.Clone();
-            Array.Sort(sorted);
-            int n = sorted.Length;
-            return n % 2 == 1 ? sorted[n / 2] : 0.5 * (sorted[n / 2 - 1] + sorted[n / 2]);
         }
 
         /// <summary>The default sample, found from the working directory or the program's folder upwards.</summary>

@@ -124,13 +124,11 @@ namespace OpenPbd.Cli.Report
                 }
                 if (wall.Elapsed.TotalSeconds > 1.0) break; // an expensive run has enough frames to time already
             }
-            times.Sort();
-            int n = times.Count;
             return new BenchRun
             {
                 Scene = Name, Kind = Kind, Model = model, Substeps = substeps, Iterations = iterations,
-                Frames = Frames, TimedFrames = n, Particles = ParticleCount, Sticks = StickCount,
-                MsPerFrame = n == 0 ? double.NaN : n % 2 == 1 ? times[n / 2] : 0.5 * (times[n / 2 - 1] + times[n / 2]),
+                Frames = Frames, TimedFrames = times.Count, Particles = ParticleCount, Sticks = StickCount,
+                MsPerFrame = BenchTiming.Median(times),
                 Error = error, EnergyDrift = drift, Floor = Floor,
             };
         }

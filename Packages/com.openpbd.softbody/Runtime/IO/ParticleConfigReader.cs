@@ -62,10 +62,9 @@ namespace OpenPbd.IO
             using (var cursor = new JsonCursor(text, size, bytesRead, progress, Names))
             {
                 try { ReadRoot(cursor, messages, config); }
-                catch (JsonSyntaxException e) { messages.Error(e.Path, e.Line, e.Column, e.Message); }
-                catch (JsonReaderException e)
+                catch (Exception e) when (JsonCursor.IsSyntaxError(e))
                 {
-                    var syntax = cursor.Syntax(e);
+                    var syntax = cursor.Located(e);
                     messages.Error(syntax.Path, syntax.Line, syntax.Column, syntax.Message);
                 }
             }
@@ -161,13 +160,9 @@ namespace OpenPbd.IO
             {
                 if (cursor.Read()) messages.Error(cursor.Path, cursor.Line, cursor.Column, $"content after the root object, which ends at line {endLine}, column {endColumn}");
             }
-            catch (JsonSyntaxException e)
+            catch (Exception e) when (JsonCursor.IsSyntaxError(e))
             {
-                messages.Error("", e.Line, e.Column, $"content after the root object, which ends at line {endLine}, column {endColumn}");
-            }
-            catch (JsonReaderException e)
-            {
-                var syntax = cursor.Syntax(e);
+                var syntax = cursor.Located(e);
                 messages.Error("", syntax.Line, syntax.Column, $"content after the root object, which ends at line {endLine}, column {endColumn}");
             }
         }

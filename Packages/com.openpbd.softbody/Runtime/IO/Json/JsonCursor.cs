@@ -103,7 +103,7 @@ namespace OpenPbd.IO.Json
         /// <summary>
         /// Moves to the next token that is not a comment; false at the end of the text after the root value. Malformed
         /// text throws Newtonsoft's <see cref="JsonReaderException"/>: the caller turns it into a located message with
-        /// <see cref="Syntax"/> (no try region here, which would keep this hot loop's locals in memory).
+        /// <see cref="Located"/> (no try region here, which would keep this hot loop's locals in memory).
         /// </summary>
         public bool Read()
         {
@@ -137,8 +137,16 @@ namespace OpenPbd.IO.Json
             ? "invalid JSON: undefined is JavaScript, not JSON (use null or leave the property out)"
             : "invalid JSON: a constructor (new Name(...)) is JavaScript, not JSON");
 
-        /// <summary>The located message for malformed text that <see cref="Read"/> threw: where the text ends inside what, when it was cut short.</summary>
-        public JsonSyntaxException Syntax(JsonReaderException e)
+        /// <summary>Whether <paramref name="e"/> is what <see cref="Read"/> throws for malformed text: its own located error, or Newtonsoft's.</summary>
+        public static bool IsSyntaxError(Exception e) => e is JsonSyntaxException || e is JsonReaderException;
+
+        /// <summary>
+        /// The located error for an exception <see cref="IsSyntaxError"/> accepts: the cursor's own as it is, Newtonsoft's
+        /// located here (where the text ends inside what, when it was cut short).
+        /// </summary>
+        public JsonSyntaxException Located(Exception e) => e as JsonSyntaxException ?? Syntax((JsonReaderException)e);
+
+        JsonSyntaxException Syntax(JsonReaderException e)
         {
             if (m_Text.SawEnd) return Truncated(e.Message.StartsWith("Unterminated string", StringComparison.Ordinal) ? "string" : null);
             string what = e.Message.Contains("MaxDepth") ? $"nested deeper than {MaxDepth} levels" : FirstSentence(e.Message);
