@@ -51,6 +51,10 @@ namespace OpenPbd.Components
         // Sleeping: the policy's state (SleepPolicy), the body's world bounds after its last step, and what the scene looked
         // like when it fell asleep (a difference wakes it). Every enabled body is in SoftbodyWorld.Bodies, for the triggers between bodies.
         SleepState m_Sleep;
+
+        /// <summary>Whether the body is in <see cref="SoftbodyWorld.Bodies"/>, and its index in <see cref="SoftbodyWorld.AwakeBodies"/> (-1: not there).</summary>
+        internal bool Registered;
+        internal int AwakeSlot = -1;
         WorldBounds m_Bounds = WorldBounds.Empty;
         float m_MaxSpeed; // the fastest particle after the last step (m/s): how far the body can reach a sleeping one in a step
         SoftbodySettings m_SleepSettings;
@@ -215,7 +219,7 @@ namespace OpenPbd.Components
             LastStepMilliseconds = milliseconds;
             UpdateBounds();
             m_MaxSpeed = SleepPolicy.MaxSpeed(Velocities);
-            m_Sleep = SleepPolicy.AfterStep(m_Sleep, settings.ToSleepSettings(), m_MaxSpeed, step.SimulatedDt);
+            SetSleep(SleepPolicy.AfterStep(m_Sleep, settings.ToSleepSettings(), m_MaxSpeed, step.SimulatedDt));
             if (m_Sleep.Asleep) FallAsleep();
         }
 
@@ -246,7 +250,9 @@ namespace OpenPbd.Components
         public void Sleep()
         {
             if (!IsBuilt || !settings.sleeping || m_Sleep.Asleep) return;
-            m_Sleep.Asleep = true;
+            SleepState asleep = m_Sleep;
+            asleep.Asleep = true;
+            SetSleep(asleep);
             FallAsleep();
         }
 
@@ -256,12 +262,19 @@ namespace OpenPbd.Components
         void Wake(WakeReason reason)
         {
             bool was = m_Sleep.Asleep;
-            m_Sleep = SleepPolicy.Wake(m_Sleep, reason);
+            SetSleep(SleepPolicy.Wake(m_Sleep, reason));
             if (was) WokeUp?.Invoke(this, reason);
+        }
+
+        void SetSleep(SleepState state)
+        {
+            m_Sleep = state;
+            SoftbodyWorld.SleepChanged(this);
         }
 
         void FallAsleep()
         {
+            m_Scene.ForgetSleepBox();
             m_SleepSettings = settings;
             m_SleepGravity = Physics.gravity;
             m_SleepPosition = transform.position;
@@ -285,11 +298,11 @@ namespace OpenPbd.Components
             if (!t.position.Equals(m_SleepPosition) || !t.rotation.Equals(m_SleepRotation) || !t.lossyScale.Equals(m_SleepScale)) return WakeReason.Transform;
             if (m_Scene.SceneChanged(m_Simulation.System, dt)) return WakeReason.Contact;
             float margin = SleepSettings.Default.ContactMargin;
-            var bodies = SoftbodyWorld.Bodies;
-            for (int i = 0; i < bodies.Count; i++) // not foreach: an interface's enumerator is boxed, and a sleeping body allocates nothing
+            var awake = SoftbodyWorld.AwakeBodies; // the awake ones only: a sleeper costs nothing per other sleeper
+            for (int i = 0; i < awake.Count; i++) // not foreach: a sleeping body allocates nothing
             {
-                var other = bodies[i];
-                if (other != this && other.IsBuilt && !other.m_Sleep.Asleep && SleepPolicy.Near(m_Bounds, other.m_Bounds, margin + other.m_MaxSpeed * dt))
+                var other = awake[i];
+                if (!ReferenceEquals(other, this) && other.IsBuilt && SleepPolicy.Near(m_Bounds, other.m_Bounds, margin + other.m_MaxSpeed * dt))
                     return WakeReason.Contact; // within reach this step: woken before the other body gets there
             }
             return WakeReason.None;
@@ -486,7 +499,7 @@ namespace OpenPbd.Components
             m_Config = null;
             m_JBeamTriangles = -1;
             LastStepMilliseconds = 0;
-            m_Sleep = default;
+            SetSleep(default);
             m_Bounds = WorldBounds.Empty;
             m_RenderersFound = false; // found again at the next step: a Skin added since counts
         }

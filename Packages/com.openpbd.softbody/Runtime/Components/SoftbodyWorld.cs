@@ -43,7 +43,38 @@ namespace OpenPbd.Components
         /// <summary>Candidate particle pairs between bodies in the last <see cref="Step"/>.</summary>
         public static int LastContactPairs => s_World?.LastContactPairs ?? 0;
 
-        internal static void Register(Softbody body) => s_Bodies.Add(body);
+        static readonly List<Softbody> s_Awake = new List<Softbody>();
+
+        /// <summary>
+        /// The enabled bodies that are not asleep, in no set order: what a sleeping body checks for contact each step, so
+        /// that sleepers cost nothing per other sleeper (<see cref="Softbody.AwakeSlot"/> is each one's index here).
+        /// </summary>
+        internal static List<Softbody> AwakeBodies => s_Awake;
+
+        internal static void Register(Softbody body)
+        {
+            s_Bodies.Add(body);
+            body.Registered = true;
+            SleepChanged(body);
+        }
+
+        /// <summary>Keeps <see cref="AwakeBodies"/> true after <paramref name="body"/> was registered, woke, fell asleep or left.</summary>
+        internal static void SleepChanged(Softbody body)
+        {
+            bool awake = body.Registered && !body.IsSleeping;
+            if (awake == (body.AwakeSlot >= 0)) return;
+            if (awake)
+            {
+                body.AwakeSlot = s_Awake.Count;
+                s_Awake.Add(body);
+                return;
+            }
+            Softbody last = s_Awake[s_Awake.Count - 1];
+            s_Awake[body.AwakeSlot] = last;
+            last.AwakeSlot = body.AwakeSlot;
+            s_Awake.RemoveAt(s_Awake.Count - 1);
+            body.AwakeSlot = -1;
+        }
 
         /// <summary>
         /// The last body gone frees the world's native buffers and forgets the last step's time, so that a new play session
@@ -52,6 +83,8 @@ namespace OpenPbd.Components
         internal static void Unregister(Softbody body)
         {
             s_Bodies.Remove(body);
+            body.Registered = false;
+            SleepChanged(body);
             if (s_Bodies.Count > 0) return;
             s_LastFixedTime = double.NaN;
             s_LastFrame = -1;

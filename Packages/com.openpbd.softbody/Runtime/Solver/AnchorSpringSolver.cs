@@ -14,7 +14,7 @@ namespace OpenPbd.Solver
     /// their spring is removed); anchors follow the system's frame when it is re-centred, and move with the world on a
     /// floating-origin shift. Add it with <see cref="SoftbodySimulation.AddConstraintSolver"/>.
     /// </summary>
-    public sealed class AnchorSpringSolver : IConstraintSolver, IFloatingOrigin, IDisposable
+    public sealed class AnchorSpringSolver : IConstraintSolver, IIdleSolver, IFloatingOrigin, IDisposable
     {
         NativeArray<AnchorSpring> m_Springs;
         NativeArray<float3> m_Lambdas;
@@ -126,6 +126,9 @@ namespace OpenPbd.Solver
             Time = context.Time,
             InvH = context.InvH,
         };
+
+        /// <summary>No spring: nothing to project.</summary>
+        public bool IsIdle => m_Count == 0;
 
         public JobHandle Schedule(VerletParticleSystem system, in SubstepContext context, JobHandle dependsOn) =>
             m_Count > 0 ? Job(system, context).Schedule(dependsOn) : dependsOn;

@@ -49,6 +49,9 @@ namespace OpenPbd.Solver
         readonly List<BodyPair> m_PairPool = new List<BodyPair>();
         readonly List<int> m_Subset = new List<int>();
         readonly List<int2> m_Found = new List<int2>();
+        readonly List<int2> m_Candidates = new List<int2>();
+        int[] m_Order = new int[0];
+        double[] m_LowX = new double[0];
         WorldBounds[] m_Bounds = new WorldBounds[0];
         float[] m_Speeds = new float[0];
         FrameStep[] m_Plans = new FrameStep[0];
@@ -188,12 +191,14 @@ namespace OpenPbd.Solver
             Array.Resize(ref m_Substeps, n);
             Array.Resize(ref m_Size, n);
             Array.Resize(ref m_Handles, n);
+            Array.Resize(ref m_Order, n);
+            Array.Resize(ref m_LowX, n);
         }
 
         static bool Collide(in WorldMember a, in WorldMember b) =>
             ((a.CollisionMask >> (b.Layer & 31)) & 1) != 0 && ((b.CollisionMask >> (a.Layer & 31)) & 1) != 0;
 
-        /// <summary>Bounds and speeds, the pairs of members whose grown bounds overlap, their islands (union-find) and each island's substeps.</summary>
+        /// <summary>Bounds and speeds, the pairs of members whose grown bounds overlap (<see cref="SweepAndPrune"/>), their islands (union-find) and each island's substeps.</summary>
         void FindIslands(IReadOnlyList<WorldMember> members, float dt)
         {
             int n = members.Count;
@@ -209,9 +214,10 @@ namespace OpenPbd.Solver
                 m_Substeps[k] = 0;
                 m_Size[k] = 0;
             }
-            for (int a = 0; a < n; a++)
-            for (int b = a + 1; b < n; b++)
+            SweepAndPrune(members);
+            foreach (int2 p in m_Candidates)
             {
+                int a = p.x, b = p.y;
                 float simulated = m_Plans[a].SimulatedDt;
                 double margin = Margin(members[a], members[b], a, b, simulated);
                 if (!(margin < double.PositiveInfinity) || !SleepPolicy.Near(m_Bounds[a], m_Bounds[b], margin)) continue;
@@ -223,6 +229,43 @@ namespace OpenPbd.Solver
             for (int k = 0; k < n; k++)
                 m_Substeps[m_Island[k]] = math.max(m_Substeps[m_Island[k]], m_Plans[k].Substeps);
         }
+
+        /// <summary>
+        /// The pairs (a &lt; b, in order) whose bounds may meet along x within any pair's margin: members sorted by their
+        /// bounds' low x, each swept against those starting before its high x plus the largest margin it can have with any
+        /// other. O(n log n + pairs) for bodies spread over the scene, where testing every pair is O(n^2).
+        /// </summary>
+        void SweepAndPrune(IReadOnlyList<WorldMember> members)
+        {
+            int n = members.Count;
+            float fastest = 0f, radius = 0f, longest = 0f;
+            for (int k = 0; k < n; k++)
+            {
+                m_Order[k] = k;
+                m_LowX[k] = m_Bounds[k].Min.x;
+                fastest = math.max(fastest, m_Speeds[k]);
+                radius = math.max(radius, members[k].DefaultRadius);
+                longest = math.max(longest, m_Plans[k].SimulatedDt);
+            }
+            Array.Sort(m_LowX, m_Order, 0, n);
+            m_Candidates.Clear();
+            for (int i = 0; i < n; i++)
+            {
+                int a = m_Order[i];
+                float reach = (m_Speeds[a] + fastest) * longest + radius; // >= Margin(a, any b): float rounding is monotonic
+                double end = m_Bounds[a].Max.x + reach * 1.001 + 1e-6;   // slack for Near's differently rounded comparison
+                for (int j = i + 1; j < n && m_LowX[j] <= end; j++)
+                    m_Candidates.Add(new int2(math.min(a, m_Order[j]), math.max(a, m_Order[j])));
+            }
+            m_Candidates.Sort(s_PairOrder); // the order testing every pair gave: contacts are projected in it
+        }
+
+        sealed class PairOrder : IComparer<int2>
+        {
+            public int Compare(int2 p, int2 q) => p.x != q.x ? p.x.CompareTo(q.x) : p.y.CompareTo(q.y);
+        }
+
+        static readonly PairOrder s_PairOrder = new PairOrder();
 
         BodyPair RentPair(int a, int b)
         {

@@ -3,6 +3,7 @@ using System.Collections.Generic;
 using OpenPbd.Constraints;
 using OpenPbd.Dynamics;
 using Unity.Jobs;
+using Unity.Jobs.LowLevel.Unsafe;
 using Unity.Mathematics;
 
 namespace OpenPbd.Solver
@@ -239,12 +240,66 @@ namespace OpenPbd.Solver
             return m_Step;
         }
 
-        /// <summary>Schedules every substep of the frame not yet scheduled, each whole, after <paramref name="dependsOn"/>.</summary>
+        /// <summary>
+        /// Schedules every substep of the frame not yet scheduled, each whole, after <paramref name="dependsOn"/>: as one
+        /// job (<see cref="StepFrameJob"/>) when none was scheduled yet and <see cref="StepsFrameAsOneJob"/>.
+        /// </summary>
         public JobHandle ScheduleSubsteps(JobHandle dependsOn)
         {
+            RequireStepping();
+            if (m_Substep == 0 && StepsFrameAsOneJob) return ScheduleFrame(dependsOn);
             JobHandle handle = dependsOn;
             while (m_Substep < m_Step.Substeps) handle = ScheduleSubstep(handle);
             return handle;
+        }
+
+        /// <summary>
+        /// Whether the frame begun (<see cref="BeginStep"/>) would run as a chain of one-thread jobs anyway, so that
+        /// <see cref="ScheduleSubsteps"/> schedules it as one job with the same result: every particle and stick fits one
+        /// work item (<see cref="ParticleBatch"/>), the sticks are swept in one job (sequential mode, or
+        /// <see cref="StickSolver.UsesOneJob"/>), and every added solver is idle this frame (<see cref="IIdleSolver"/>).
+        /// </summary>
+        public bool StepsFrameAsOneJob
+        {
+            get
+            {
+                if (System.ParticleCount > ParticleBatch || System.StickCount > ParticleBatch) return false;
+                var sticks = (StickSolver)m_Solvers[0];
+                if (m_Settings.Mode == SolverMode.Colored && !StickSolver.UsesOneJob(sticks.Scheduling, System.StickCount, JobsUtility.JobWorkerCount)) return false;
+                for (int k = 1; k < m_Solvers.Count - 1; k++)
+                    if (!(m_Solvers[k] is IIdleSolver idle && idle.IsIdle)) return false;
+                return true;
+            }
+        }
+
+        /// <summary>The whole frame as one <see cref="StepFrameJob"/>.</summary>
+        JobHandle ScheduleFrame(JobHandle dependsOn)
+        {
+            m_Context.HPrevious = PreviousSubstep;
+            m_Context.Time = 0f;
+            var frame = new StepFrameJob
+            {
+                Positions = System.Positions,
+                Velocities = System.Velocities,
+                Displacements = System.Displacements,
+                Forces = System.Forces,
+                InverseMasses = System.InverseMasses,
+                Sticks = System.Sticks,
+                Lambdas = System.Lambdas,
+                BatchStarts = System.BatchStartSlots,
+                Pins = System.Pins,
+                Limits = System.StickLimits,
+                First = m_Context,
+                Substeps = m_Step.Substeps,
+                Drag = m_Settings.Drag,
+                MaxSpeed = m_Settings.MaxSpeed,
+                LastBatchIsSequential = System.LastBatchIsSequential,
+                Plastic = m_Plastic,
+            };
+            m_Scheduled = frame.Schedule(dependsOn);
+            PreviousSubstep = m_Step.H;
+            m_Substep = m_Step.Substeps;
+            return m_Scheduled;
         }
 
         /// <summary>Schedules the next substep whole after <paramref name="dependsOn"/>: predict, the iterations, commit.</summary>

@@ -22,7 +22,7 @@ namespace OpenPbd.UnityScene
     /// nothing), and with two-way coupling the contact impulses go to the dynamic Rigidbodies after the frame
     /// (<see cref="ApplyImpulses"/>) at the colliders' start-of-frame positions.
     /// </summary>
-    public sealed class SceneColliders : IConstraintSolver, IFloatingOrigin, IDisposable
+    public sealed class SceneColliders : IConstraintSolver, IIdleSolver, IFloatingOrigin, IDisposable
     {
         /// <summary>What a collider's pose was at the start of the last frame (world), for velocities and impulses.</summary>
         struct Pose
@@ -45,6 +45,8 @@ namespace OpenPbd.UnityScene
         CollisionSolver m_Solver;
         CollisionSettings m_Settings;
         readonly ColliderShape[] m_Fixed;
+        float3 m_BoxLo, m_BoxHi;             // the last swept box (SweptBox)
+        float m_SleepBoxDt = float.NaN;      // the dt of the box SceneChanged computed, NaN after a frame or ForgetSleepBox
 
         /// <param name="settings">The collision settings (radius, margin, two-way coupling).</param>
         /// <param name="fixedColliders">Colliders the graph itself brought (world space), always present.</param>
@@ -89,7 +91,9 @@ namespace OpenPbd.UnityScene
 
         public void BeginFrame(VerletParticleSystem system, float frameDt)
         {
-            Gather(system, frameDt);
+            m_SleepBoxDt = float.NaN; // the frame moves the particles
+            SweptBox(system, frameDt, out m_BoxLo, out m_BoxHi);
+            Gather(system.Origin);
             bool changed = m_FoundCount != m_Colliders.Count;
             for (int i = 0; !changed && i < m_FoundCount; i++) changed = !m_Current.Contains(m_Found[i]);
             if (changed || m_Solver == null && (m_FoundCount > 0 || m_Fixed.Length > 0)) Rebuild();
@@ -99,12 +103,11 @@ namespace OpenPbd.UnityScene
             m_Solver.BeginFrame(system, frameDt);
         }
 
-        /// <summary>The colliders meeting the body's bounds swept over the frame (plus margin and radius).</summary>
-        void Gather(VerletParticleSystem system, float frameDt)
+        /// <summary>The particles' bounds (this system's frame) swept over a frame of <paramref name="frameDt"/>, grown by their radii.</summary>
+        void SweptBox(VerletParticleSystem system, float frameDt, out float3 lo, out float3 hi)
         {
-            m_FoundCount = 0;
-            if (system.ParticleCount == 0) return;
-            float3 lo = float.PositiveInfinity, hi = float.NegativeInfinity;
+            lo = float.PositiveInfinity;
+            hi = float.NegativeInfinity;
             for (int i = 0; i < system.ParticleCount; i++)
             {
                 float3 x = system.Positions[i], end = x + system.Velocities[i] * frameDt;
@@ -112,7 +115,15 @@ namespace OpenPbd.UnityScene
                 lo = math.min(lo, math.min(x, end) - r);
                 hi = math.max(hi, math.max(x, end) + r);
             }
-            double3 centre = system.Origin + (double3)((lo + hi) * 0.5f);
+        }
+
+        /// <summary>The colliders meeting the swept box (<see cref="SweptBox"/>, plus margin and radius) of a body whose frame is at <paramref name="origin"/>.</summary>
+        void Gather(double3 origin)
+        {
+            m_FoundCount = 0;
+            if (!math.all(m_BoxLo <= m_BoxHi)) return; // no particle
+            float3 lo = m_BoxLo, hi = m_BoxHi;
+            double3 centre = origin + (double3)((lo + hi) * 0.5f);
             float3 half = (hi - lo) * 0.5f + m_Settings.Margin + m_Settings.DefaultRadius;
             var c = new Vector3((float)centre.x, (float)centre.y, (float)centre.z);
             var e = new Vector3(half.x, half.y, half.z);
@@ -241,6 +252,12 @@ namespace OpenPbd.UnityScene
         }
 
         /// <summary>
+        /// The body fell asleep (or was changed while asleep): <see cref="SceneChanged"/> computes its swept box again. Between
+        /// this call (or a frame) and the next, <see cref="SceneChanged"/> takes the particles as unchanged, as a sleeping body's are.
+        /// </summary>
+        public void ForgetSleepBox() => m_SleepBoxDt = float.NaN;
+
+        /// <summary>
         /// For a sleeping body (which runs no frame): whether the scene around it changed since its last frame. True when a
         /// collider came into range (its bounds grown by how far it can move in <paramref name="frameDt"/>) or left it, was
         /// enabled or disabled, when one in range was moved or turned (its transform differs, exactly, from the last
@@ -248,7 +265,12 @@ namespace OpenPbd.UnityScene
         /// </summary>
         public bool SceneChanged(VerletParticleSystem system, float frameDt)
         {
-            Gather(system, frameDt);
+            if (!(frameDt == m_SleepBoxDt)) // a sleeping body's particles do not move: its swept box is computed once per dt
+            {
+                SweptBox(system, frameDt, out m_BoxLo, out m_BoxHi);
+                m_SleepBoxDt = frameDt;
+            }
+            Gather(system.Origin);
             if (m_FoundCount != m_Colliders.Count) return true;
             for (int i = 0; i < m_FoundCount; i++) if (!m_Current.Contains(m_Found[i])) return true;
             if (m_Solver == null) return false;
@@ -279,6 +301,9 @@ namespace OpenPbd.UnityScene
             if (m_Solver == null || !m_Settings.TwoWayCoupling) return;
             UnityColliders.ApplyImpulses(m_Solver, m_Colliders, m_Fixed.Length, m_FramePositions);
         }
+
+        /// <summary>No collider in range this frame (after BeginFrame): no collision pass.</summary>
+        public bool IsIdle => m_Solver == null;
 
         public JobHandle Schedule(VerletParticleSystem system, in SubstepContext context, JobHandle dependsOn) =>
             m_Solver != null ? m_Solver.Schedule(system, context, dependsOn) : dependsOn;

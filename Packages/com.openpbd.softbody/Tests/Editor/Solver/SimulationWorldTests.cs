@@ -147,6 +147,39 @@ namespace OpenPbd.Editor.Tests.Solver
         }
 
         [Test]
+        public void TheIslandSearchFindsExactlyThePairsWithinReachAmongManyBodies()
+        {
+            // 300 balls in a 6 m box, some in frames 1 km away, with radii and speeds of their own: the members in contact are
+            // the pairs whose bounds, grown by their closing reach ((v_a + v_b) dt + the larger radius), overlap.
+            var random = new System.Random(15);
+            var members = new List<WorldMember>();
+            const float dt = 1f / 60f;
+            for (int k = 0; k < 300; k++)
+            {
+                var x = new float3((float)random.NextDouble(), (float)random.NextDouble(), (float)random.NextDouble()) * 6f;
+                var v = new float3((float)random.NextDouble() - 0.5f, (float)random.NextDouble() - 0.5f, (float)random.NextDouble() - 0.5f) * 20f;
+                double3 origin = k % 3 == 0 ? new double3(1000.0, 0.0, 0.0) : double3.zero;
+                members.Add(Member(Ball(x + (float3)origin, v, origin: origin), radius: 0.02f + 0.1f * (float)random.NextDouble()));
+            }
+            int expected = 0;
+            var bounds = new WorldBounds[members.Count];
+            var speeds = new float[members.Count];
+            for (int k = 0; k < members.Count; k++)
+            {
+                var sys = members[k].Simulation.System;
+                bounds[k] = SleepPolicy.Bounds(sys.Positions.AsReadOnly(), sys.Radii.AsReadOnly(), members[k].DefaultRadius, sys.Origin);
+                speeds[k] = SleepPolicy.MaxSpeed(sys.Velocities.AsReadOnly());
+            }
+            for (int a = 0; a < members.Count; a++)
+                for (int b = a + 1; b < members.Count; b++)
+                    if (SleepPolicy.Near(bounds[a], bounds[b], (speeds[a] + speeds[b]) * dt + math.max(members[a].DefaultRadius, members[b].DefaultRadius)))
+                        expected++;
+            m_World.Step(members, dt, m_Steps);
+            Assert.That(expected, Is.GreaterThan(20), "the box is crowded enough to test");
+            Assert.That(m_World.LastBodyPairs, Is.EqualTo(expected));
+        }
+
+        [Test]
         public void BodiesAboutToMeetStepTogetherWithTheLargerSubstepCount()
         {
             var a = Ball(new float3(-0.11f, 0f, 0f), new float3(1f, 0f, 0f), substeps: 2);

@@ -172,6 +172,54 @@ namespace OpenPbd.Tests.Components
         }
 
         [UnityTest]
+        public IEnumerator ASleepingBodyDoesNotWakeSleepersAndWokenOrReEnabledItDoes()
+        {
+            var sleeper = RestingCube(Vector3.zero, Settings());
+            yield return UntilAsleep(sleeper);
+            // Thrown down at 20 m/s from 1.5 m and put to sleep after one step, the other body hangs where, awake, its speed
+            // would put it within the sleeper's reach (the margin plus its speed times dt): asleep, it must wake nothing.
+            var other = m_Scene.Cube(new Vector3(0f, 1.5f, 0f), 0.5f, 0.125f, 1e-6f, Settings());
+            yield return new WaitForFixedUpdate();
+            for (int i = 0; i < other.ParticleCount; i++) other.AddImpulse(i, other.Particles.Masses[i] * new Vector3(0f, -20f, 0f));
+            yield return new WaitForFixedUpdate();
+            other.Sleep();
+            double gap = other.WorldBounds.Min.y - sleeper.WorldBounds.Max.y;
+            float reach = SleepSettings.Default.ContactMargin + OpenPbd.Solver.SleepPolicy.MaxSpeed(other.Velocities) * SoftbodyScene.Step;
+            Assert.That(sleeper.IsSleeping, Is.True, "it was slow when the sleeper last looked");
+            Assert.That(gap, Is.GreaterThan(0.0).And.LessThan(reach), "now within reach, were it awake");
+            yield return SoftbodyScene.FixedSteps(20);
+            Assert.That(sleeper.IsSleeping, Is.True, "a sleeping body within reach wakes nothing");
+            other.enabled = false;
+            other.enabled = true; // rebuilt where its transform is (1.5 m up), awake
+            yield return new WaitForFixedUpdate();
+            other.Sleep();
+            yield return SoftbodyScene.FixedSteps(5);
+            Assert.That(sleeper.IsSleeping, Is.True, "re-enabled and put to sleep again: still nothing");
+            other.WakeUp();
+            double gapAtWake = double.NaN;
+            sleeper.WokeUp += (b, r) => gapAtWake = other.WorldBounds.Min.y - b.WorldBounds.Max.y;
+            for (int i = 0; i < 60 && sleeper.IsSleeping; i++) yield return new WaitForFixedUpdate();
+            Assert.That(sleeper.IsSleeping, Is.False, "woken, it falls and wakes the sleeper");
+            Assert.That(sleeper.LastWakeReason, Is.EqualTo(WakeReason.Contact));
+            Assert.That(gapAtWake, Is.GreaterThan(0.0), "before it got there");
+        }
+
+        [UnityTest]
+        public IEnumerator ABodyThrownAndPutToSleepAtOnceSeesWhatItIsThrownAt()
+        {
+            var body = RestingCube(Vector3.zero, Settings());
+            yield return UntilAsleep(body);
+            var wall = m_Scene.Track(new GameObject("wall"));
+            wall.transform.position = new Vector3(0.7f, 0.5f, 0f); // 45 cm from the body's side: out of range at rest
+            wall.AddComponent<BoxCollider>().size = new Vector3(0.2f, 1f, 1f);
+            yield return SoftbodyScene.FixedSteps(5);
+            Assert.That(body.IsSleeping, Is.True, "the wall is out of the resting body's range");
+            for (int i = 0; i < body.ParticleCount; i++) body.AddImpulse(i, body.Particles.Masses[i] * new Vector3(30f, 0f, 0f));
+            body.Sleep(); // thrown at 30 m/s toward the wall, asleep before any step: its swept bounds now reach 60 cm further
+            yield return AssertWakes(body, WakeReason.Contact);
+        }
+
+        [UnityTest]
         public IEnumerator AForceWakesIt()
         {
             var body = RestingCube(Vector3.zero, Settings());
