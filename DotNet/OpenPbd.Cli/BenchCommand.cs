@@ -14,7 +14,8 @@ namespace OpenPbd.Cli
     /// reference; collision frames; skinning (<see cref="SkinBench"/>). Quick medians; DotNet/OpenPbd.Benchmarks measures the
     /// same with BenchmarkDotNet. <c>--part scaling [--plot file.png]</c> measures cloths from 1k to 1M sticks and plots ns per
     /// stick against size; <c>--part crossover</c> measures one job per sweep against a job per batch by size; <c>--part world</c>
-    /// measures many bodies stepped together, alone, and mostly asleep (<see cref="WorldBench"/>).
+    /// measures many bodies stepped together, alone, and mostly asleep (<see cref="WorldBench"/>); <c>--part locality</c> the same
+    /// cloths with particles and sticks in natural, shuffled and re-sorted memory orders (<see cref="LocalityBench"/>).
     /// </summary>
     static class BenchCommand
     {
@@ -23,12 +24,13 @@ namespace OpenPbd.Cli
             var o = new Options(args, "seconds", "part", "plot");
             float seconds = o.PositiveFloat("seconds") ?? 0.5f;
             string part = o.String("part") ?? "all";
-            if (part != "all" && part != "sticks" && part != "scaling" && part != "crossover" && part != "world")
-                throw new UsageException($"--part must be all, sticks, scaling, crossover or world, got '{part}'");
+            if (part != "all" && part != "sticks" && part != "scaling" && part != "crossover" && part != "world" && part != "locality")
+                throw new UsageException($"--part must be all, sticks, scaling, crossover, world or locality, got '{part}'");
             if (o.String("plot") != null && part != "scaling") throw new UsageException("--plot goes with --part scaling");
             if (part == "scaling") { Scaling(seconds, o.String("plot")); return 0; }
             if (part == "crossover") { Crossover(seconds); return 0; }
             if (part == "world") { WorldBench.Run(seconds); return 0; }
+            if (part == "locality") { LocalityBench.Run(seconds); return 0; }
             Console.WriteLine($"{"problem",-14} {"sticks",8} {"sequential",12} {"colored x1",12} {"colored all",12} {"scalar x1",12}  ns per stick projection (median of 5)");
             foreach (var (name, make) in new (string, Func<VerletParticleSystem>)[]
                      { ("chain 1000", () => BenchProblems.Chain()), ("cloth 64x64", () => BenchProblems.Cloth(64)), ("cloth 512x512", () => BenchProblems.Cloth(512)) })

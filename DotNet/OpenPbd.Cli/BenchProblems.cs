@@ -57,9 +57,16 @@ namespace OpenPbd.Cli
         /// <summary>The C reference's g x g cloth: structural sticks of <paramref name="model"/>, the first row pinned.</summary>
         public static VerletParticleSystem Cloth(int g, StickModel model = StickModel.Xpbd)
         {
-            var particles = new List<Particle>();
-            var sticks = new List<Stick>();
-            var pins = new List<Pin>();
+            ClothParts(g, model, out var particles, out var sticks, out var pins);
+            return new VerletParticleSystem(particles, sticks, pins);
+        }
+
+        /// <summary>The parts of <see cref="Cloth"/>: particles row-major, sticks in natural order, the first row's pins.</summary>
+        public static void ClothParts(int g, StickModel model, out List<Particle> particles, out List<Stick> sticks, out List<Pin> pins)
+        {
+            particles = new List<Particle>();
+            sticks = new List<Stick>();
+            pins = new List<Pin>();
             for (int j = 0; j < g; j++)
                 for (int i = 0; i < g; i++)
                 {
@@ -73,7 +80,6 @@ namespace OpenPbd.Cli
                 if (i < g - 1) sticks.Add(Link(k, k + 1, model));
                 if (j < g - 1) sticks.Add(Link(k, k + g, model));
             }
-            return new VerletParticleSystem(particles, sticks, pins);
         }
     }
 }

@@ -11,7 +11,7 @@ namespace OpenPbd.Cli
                    [--png film.png [--png-frames a,b,c]] [--gif run.gif [--gif-every k]] [--camera yaw,pitch]
   openpbd inspect <file.jbeam|folder|file.json> [--json] [JBeam parts]
   openpbd parse-bench <file.jbeam|folder|file.json> [--seconds s] | --generate N
-  openpbd bench [--seconds s] [--part all|sticks|scaling|crossover] [--plot file.png]
+  openpbd bench [--seconds s] [--part all|sticks|scaling|crossover|world|locality] [--plot file.png]
   openpbd bench report [--quick] [--out DIR] [--docs]   (speed against error: report.md, runs.csv, plots in DIR)
   openpbd gizmo-picture [out.png]   (default: the manual's Documentation~/images/gizmo-strain.png)
 A folder is a JBeam vehicle folder: every .jbeam file under it.
