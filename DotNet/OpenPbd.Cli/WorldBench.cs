@@ -16,7 +16,7 @@ namespace OpenPbd.Cli
     /// small cloths (64 particles, 112 sticks, one corner pinned, 10 substeps) 1 m apart, on every thread: ms per fixed
     /// step with <see cref="SoftbodyWorld"/> stepping them together against each body completing its own jobs, and with 90
     /// of them asleep against all awake; the three cases in interleaved rounds, so that each round's ratios compare runs
-    /// made moments apart (this machine's speed drifts by up to 2x within minutes).
+    /// made moments apart (this machine's speed drifts by up to 4x within minutes).
     /// </summary>
     static class WorldBench
     {

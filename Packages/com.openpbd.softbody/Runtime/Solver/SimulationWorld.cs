@@ -61,6 +61,16 @@ namespace OpenPbd.Solver
         /// <summary>Pairs of members that were in contact in the last step.</summary>
         public int LastBodyPairs => m_Pairs.Count;
 
+        /// <summary>
+        /// The members (indices into the last step's list, A &lt; B) of the <paramref name="index"/>-th pair in contact in the
+        /// last step, pairs in order of A then B: the order their contacts are projected in.
+        /// </summary>
+        public int2 LastBodyPair(int index)
+        {
+            Check.Index(index, m_Pairs.Count, nameof(index));
+            return new int2(m_Pairs[index].A, m_Pairs[index].B);
+        }
+
         /// <summary>Candidate particle pairs between members in the last step.</summary>
         public int LastContactPairs { get; private set; }
 

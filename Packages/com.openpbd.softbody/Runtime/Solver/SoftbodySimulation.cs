@@ -66,6 +66,9 @@ namespace OpenPbd.Solver
         /// <summary>Plasticity and breaking passes run (one per substep of a frame in which some stick could yield): work counted, for tests.</summary>
         public int PlasticityPasses { get; private set; }
 
+        /// <summary>Frames scheduled as one job (<see cref="StepsFrameAsOneJob"/>): work counted, for tests.</summary>
+        public int FramesAsOneJob { get; private set; }
+
         /// <summary>
         /// Gives particle <paramref name="index"/> the instantaneous velocity <paramref name="velocity"/> (m/s) now, started
         /// consistently for Verlet under gravity: the stored mean velocity of the last substep h = <see cref="PreviousSubstep"/>
@@ -297,6 +300,7 @@ namespace OpenPbd.Solver
                 Plastic = m_Plastic,
             };
             m_Scheduled = frame.Schedule(dependsOn);
+            FramesAsOneJob++;
             PreviousSubstep = m_Step.H;
             m_Substep = m_Step.Substeps;
             return m_Scheduled;

@@ -82,6 +82,7 @@ namespace OpenPbd.UnityScene
             {
                 value.Validate();
                 m_Settings = value;
+                m_SleepBoxDt = float.NaN; // the swept box grows by the default radius
                 m_Solver?.Dispose();
                 m_Solver = null;
                 m_Colliders.Clear();

@@ -161,7 +161,7 @@ namespace OpenPbd.Editor.Tests.Solver
                 double3 origin = k % 3 == 0 ? new double3(1000.0, 0.0, 0.0) : double3.zero;
                 members.Add(Member(Ball(x + (float3)origin, v, origin: origin), radius: 0.02f + 0.1f * (float)random.NextDouble()));
             }
-            int expected = 0;
+            var expected = new List<int2>();
             var bounds = new WorldBounds[members.Count];
             var speeds = new float[members.Count];
             for (int k = 0; k < members.Count; k++)
@@ -173,10 +173,12 @@ namespace OpenPbd.Editor.Tests.Solver
             for (int a = 0; a < members.Count; a++)
                 for (int b = a + 1; b < members.Count; b++)
                     if (SleepPolicy.Near(bounds[a], bounds[b], (speeds[a] + speeds[b]) * dt + math.max(members[a].DefaultRadius, members[b].DefaultRadius)))
-                        expected++;
+                        expected.Add(new int2(a, b)); // in the order contacts are projected in: by a, then b
             m_World.Step(members, dt, m_Steps);
-            Assert.That(expected, Is.GreaterThan(20), "the box is crowded enough to test");
-            Assert.That(m_World.LastBodyPairs, Is.EqualTo(expected));
+            Assert.That(expected.Count, Is.GreaterThan(20), "the box is crowded enough to test");
+            var found = new List<int2>();
+            for (int k = 0; k < m_World.LastBodyPairs; k++) found.Add(m_World.LastBodyPair(k));
+            Assert.That(found, Is.EqualTo(expected));
         }
 
         [Test]

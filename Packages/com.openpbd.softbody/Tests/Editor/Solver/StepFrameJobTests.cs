@@ -56,8 +56,10 @@ namespace OpenPbd.Editor.Tests.Solver
                 sim.BeginStep(FrameLengths[f % FrameLengths.Length]);
                 Assert.That(sim.StepsFrameAsOneJob, Is.True, "a 36-particle body with no other solver fits one job");
                 JobHandle handle = default;
+                int fused = sim.FramesAsOneJob;
                 if (asOneJob) handle = sim.ScheduleSubsteps(handle);
                 else while (sim.ScheduledSubsteps < sim.CurrentStep.Substeps) handle = sim.ScheduleSubstep(handle);
+                Assert.That(sim.FramesAsOneJob, Is.EqualTo(asOneJob ? fused + 1 : fused), asOneJob ? "scheduled as one job" : "scheduled phase by phase");
                 handle.Complete();
                 sim.EndStep();
             }
@@ -117,8 +119,10 @@ namespace OpenPbd.Editor.Tests.Solver
         {
             sim.BeginStep(1f / 60f);
             bool one = sim.StepsFrameAsOneJob;
+            int fused = sim.FramesAsOneJob;
             sim.ScheduleSubsteps(default).Complete();
             sim.EndStep();
+            Assert.That(sim.FramesAsOneJob - fused, Is.EqualTo(one ? 1 : 0), "ScheduleSubsteps followed the decision");
             return one;
         }
 

@@ -176,10 +176,17 @@ namespace OpenPbd.Tests.Components
         {
             var sleeper = RestingCube(Vector3.zero, Settings());
             yield return UntilAsleep(sleeper);
-            // Thrown down at 20 m/s from 1.5 m and put to sleep after one step, the other body hangs where, awake, its speed
-            // would put it within the sleeper's reach (the margin plus its speed times dt): asleep, it must wake nothing.
             var other = m_Scene.Cube(new Vector3(0f, 1.5f, 0f), 0.5f, 0.125f, 1e-6f, Settings());
             yield return new WaitForFixedUpdate();
+            Assert.That(sleeper.IsSleeping, Is.True, "1.5 m up, slow: out of reach");
+            other.enabled = false;
+            other.enabled = true; // rebuilt where its transform is, awake
+            yield return new WaitForFixedUpdate();
+            other.Sleep();
+            yield return SoftbodyScene.FixedSteps(5);
+            Assert.That(sleeper.IsSleeping, Is.True, "re-enabled and put to sleep again: still nothing");
+            // Thrown down at 20 m/s and put to sleep after one step, the other body hangs where, awake, its speed would put
+            // it within the sleeper's reach (the margin plus its speed times dt): asleep, it must wake nothing.
             for (int i = 0; i < other.ParticleCount; i++) other.AddImpulse(i, other.Particles.Masses[i] * new Vector3(0f, -20f, 0f));
             yield return new WaitForFixedUpdate();
             other.Sleep();
@@ -189,17 +196,11 @@ namespace OpenPbd.Tests.Components
             Assert.That(gap, Is.GreaterThan(0.0).And.LessThan(reach), "now within reach, were it awake");
             yield return SoftbodyScene.FixedSteps(20);
             Assert.That(sleeper.IsSleeping, Is.True, "a sleeping body within reach wakes nothing");
-            other.enabled = false;
-            other.enabled = true; // rebuilt where its transform is (1.5 m up), awake
-            yield return new WaitForFixedUpdate();
-            other.Sleep();
-            yield return SoftbodyScene.FixedSteps(5);
-            Assert.That(sleeper.IsSleeping, Is.True, "re-enabled and put to sleep again: still nothing");
             other.WakeUp();
             double gapAtWake = double.NaN;
             sleeper.WokeUp += (b, r) => gapAtWake = other.WorldBounds.Min.y - b.WorldBounds.Max.y;
-            for (int i = 0; i < 60 && sleeper.IsSleeping; i++) yield return new WaitForFixedUpdate();
-            Assert.That(sleeper.IsSleeping, Is.False, "woken, it falls and wakes the sleeper");
+            yield return new WaitForFixedUpdate();
+            Assert.That(sleeper.IsSleeping, Is.False, "woken, it is within reach at once: the sleeper wakes at the next step");
             Assert.That(sleeper.LastWakeReason, Is.EqualTo(WakeReason.Contact));
             Assert.That(gapAtWake, Is.GreaterThan(0.0), "before it got there");
         }
