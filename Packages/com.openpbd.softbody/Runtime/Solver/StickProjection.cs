@@ -18,30 +18,42 @@ namespace OpenPbd.Solver
         public static void Project(int slot, NativeArray<float3> positions, NativeArray<float3> displacements,
             NativeArray<float> inverseMasses, NativeArray<Stick> sticks, NativeArray<float> lambdas, in SubstepContext context)
         {
+            // Each model's branch loads what it needs: values loaded before the branch would be live across three paths,
+            // and the JIT keeps such values in memory (a store and reload on the Gauss-Seidel chain of every stick).
             Stick s = sticks[slot];
-            float3 dxa = displacements[s.A], dxb = displacements[s.B];
-            float3 offset = positions[s.A] - positions[s.B];
-            float wa = inverseMasses[s.A], wb = inverseMasses[s.B];
-            StickCorrection correction;
             if (s.Model == StickModel.Xpbd)
             {
+                float3 dxa = displacements[s.A], dxb = displacements[s.B];
+                float wa = inverseMasses[s.A], wb = inverseMasses[s.B];
                 float lambda = lambdas[slot];
-                correction = DistanceConstraint.SolveXpbd(dxa, dxb, offset, wa, wb, s.RestLength, s.Compliance, s.Damping, s.Kind, context.InvH, lambda);
-                lambdas[slot] = lambda + correction.DeltaLambda;
+                StickCorrection c = DistanceConstraint.SolveXpbd(dxa, dxb, positions[s.A] - positions[s.B], wa, wb, s.RestLength, s.Compliance, s.Damping, s.Kind, context.InvH, lambda);
+                lambdas[slot] = lambda + c.DeltaLambda;
+                Apply(s, c, dxa, dxb, wa, wb, displacements);
             }
             else if (s.Model == StickModel.Damper)
             {
+                float3 dxa = displacements[s.A], dxb = displacements[s.B];
+                float wa = inverseMasses[s.A], wb = inverseMasses[s.B];
                 float lambda = lambdas[slot];
-                correction = DistanceConstraint.SolveDamper(dxa, dxb, offset, wa, wb, s.Damping, s.Kind, context.H, lambda);
-                lambdas[slot] = lambda + correction.DeltaLambda;
+                StickCorrection c = DistanceConstraint.SolveDamper(dxa, dxb, positions[s.A] - positions[s.B], wa, wb, s.Damping, s.Kind, context.H, lambda);
+                lambdas[slot] = lambda + c.DeltaLambda;
+                Apply(s, c, dxa, dxb, wa, wb, displacements);
             }
             else
             {
+                float3 dxa = displacements[s.A], dxb = displacements[s.B];
+                float wa = inverseMasses[s.A], wb = inverseMasses[s.B];
                 float k = context.CorrectPbdStiffness ? DistanceConstraint.EffectiveStiffness(s.Stiffness, context.Iterations) : s.Stiffness;
-                correction = DistanceConstraint.SolvePbd(dxa, dxb, offset, wa, wb, s.RestLength, k, s.Kind);
-                lambdas[slot] += correction.DeltaLambda; // the same multiplier XPBD keeps: the force is lambda / h^2 (limits need it)
+                StickCorrection c = DistanceConstraint.SolvePbd(dxa, dxb, positions[s.A] - positions[s.B], wa, wb, s.RestLength, k, s.Kind);
+                lambdas[slot] += c.DeltaLambda; // the same multiplier XPBD keeps: the force is lambda / h^2 (limits need it)
+                Apply(s, c, dxa, dxb, wa, wb, displacements);
             }
-            float3 step = correction.DeltaLambda * correction.Direction;
+        }
+
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
+        static void Apply(in Stick s, in StickCorrection c, float3 dxa, float3 dxb, float wa, float wb, NativeArray<float3> displacements)
+        {
+            float3 step = c.DeltaLambda * c.Direction;
             displacements[s.A] = dxa + wa * step;
             displacements[s.B] = dxb - wb * step;
         }
