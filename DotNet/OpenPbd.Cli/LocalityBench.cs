@@ -84,15 +84,12 @@ namespace OpenPbd.Cli
         {
             var p = new int[n];
             for (int i = 0; i < n; i++) p[i] = i;
-            for (int i = n - 1; i > 0; i--)
-            {
-                int j = random.Next(i + 1);
-                (p[i], p[j]) = (p[j], p[i]);
-            }
+            Shuffle(p, random);
             return p;
         }
 
-        static void Shuffle<T>(List<T> list, Random random)
+        /// <summary>Fisher-Yates.</summary>
+        static void Shuffle<T>(IList<T> list, Random random)
         {
             for (int i = list.Count - 1; i > 0; i--)
             {

@@ -45,7 +45,7 @@ namespace OpenPbd.UnityScene
         CollisionSolver m_Solver;
         CollisionSettings m_Settings;
         readonly ColliderShape[] m_Fixed;
-        float3 m_BoxLo, m_BoxHi;             // the last swept box (SweptBox)
+        float3 m_BoxLo, m_BoxHi;             // the last swept box (SweepBox)
         float m_SleepBoxDt = float.NaN;      // the dt of the box SceneChanged computed, NaN after a frame or ForgetSleepBox
 
         /// <param name="settings">The collision settings (radius, margin, two-way coupling).</param>
@@ -93,7 +93,7 @@ namespace OpenPbd.UnityScene
         public void BeginFrame(VerletParticleSystem system, float frameDt)
         {
             m_SleepBoxDt = float.NaN; // the frame moves the particles
-            SweptBox(system, frameDt, out m_BoxLo, out m_BoxHi);
+            SweepBox(system, frameDt);
             Gather(system.Origin);
             bool changed = m_FoundCount != m_Colliders.Count;
             for (int i = 0; !changed && i < m_FoundCount; i++) changed = !m_Current.Contains(m_Found[i]);
@@ -104,11 +104,10 @@ namespace OpenPbd.UnityScene
             m_Solver.BeginFrame(system, frameDt);
         }
 
-        /// <summary>The particles' bounds (this system's frame) swept over a frame of <paramref name="frameDt"/>, grown by their radii.</summary>
-        void SweptBox(VerletParticleSystem system, float frameDt, out float3 lo, out float3 hi)
+        /// <summary>The swept box: the particles' bounds (this system's frame) swept over a frame of <paramref name="frameDt"/>, grown by their radii.</summary>
+        void SweepBox(VerletParticleSystem system, float frameDt)
         {
-            lo = float.PositiveInfinity;
-            hi = float.NegativeInfinity;
+            float3 lo = float.PositiveInfinity, hi = float.NegativeInfinity;
             for (int i = 0; i < system.ParticleCount; i++)
             {
                 float3 x = system.Positions[i], end = x + system.Velocities[i] * frameDt;
@@ -116,9 +115,11 @@ namespace OpenPbd.UnityScene
                 lo = math.min(lo, math.min(x, end) - r);
                 hi = math.max(hi, math.max(x, end) + r);
             }
+            m_BoxLo = lo;
+            m_BoxHi = hi;
         }
 
-        /// <summary>The colliders meeting the swept box (<see cref="SweptBox"/>, plus margin and radius) of a body whose frame is at <paramref name="origin"/>.</summary>
+        /// <summary>The colliders meeting the swept box (<see cref="SweepBox"/>, plus margin and radius) of a body whose frame is at <paramref name="origin"/>.</summary>
         void Gather(double3 origin)
         {
             m_FoundCount = 0;
@@ -268,7 +269,7 @@ namespace OpenPbd.UnityScene
         {
             if (!(frameDt == m_SleepBoxDt)) // a sleeping body's particles do not move: its swept box is computed once per dt
             {
-                SweptBox(system, frameDt, out m_BoxLo, out m_BoxHi);
+                SweepBox(system, frameDt);
                 m_SleepBoxDt = frameDt;
             }
             Gather(system.Origin);

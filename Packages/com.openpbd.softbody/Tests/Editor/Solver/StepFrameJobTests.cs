@@ -65,12 +65,6 @@ namespace OpenPbd.Editor.Tests.Solver
             }
         }
 
-        static void SameBits(float3 expected, float3 actual, string what)
-        {
-            for (int c = 0; c < 3; c++)
-                Assert.That(math.asint(actual[c]), Is.EqualTo(math.asint(expected[c])), $"{what}[{c}]: {expected[c]:R} vs {actual[c]:R}");
-        }
-
         [TestCase(SolverMode.Sequential)]
         [TestCase(SolverMode.Colored)]
         public void TheFrameAsOneJobIsBitIdenticalToItsPhases(SolverMode mode)
@@ -84,15 +78,15 @@ namespace OpenPbd.Editor.Tests.Solver
             Run(whole, true, 60);
             for (int i = 0; i < phases.System.ParticleCount; i++)
             {
-                SameBits(phases.System.Positions[i], whole.System.Positions[i], $"position {i}");
-                SameBits(phases.System.Velocities[i], whole.System.Velocities[i], $"velocity {i}");
+                BitAssert.SameBits(phases.System.Positions[i], whole.System.Positions[i], $"position {i}");
+                BitAssert.SameBits(phases.System.Velocities[i], whole.System.Velocities[i], $"velocity {i}");
             }
             for (int slot = 0; slot < phases.System.StickCount; slot++)
             {
                 Stick a = phases.System.Sticks[slot], b = whole.System.Sticks[slot];
                 Assert.That(b.Kind, Is.EqualTo(a.Kind), $"stick slot {slot}");
-                Assert.That(math.asint(b.RestLength), Is.EqualTo(math.asint(a.RestLength)), $"stick slot {slot} rest length");
-                Assert.That(math.asint(whole.System.Lambdas[slot]), Is.EqualTo(math.asint(phases.System.Lambdas[slot])), $"stick slot {slot} multiplier");
+                BitAssert.SameBits(a.RestLength, b.RestLength, $"stick slot {slot} rest length");
+                BitAssert.SameBits(phases.System.Lambdas[slot], whole.System.Lambdas[slot], $"stick slot {slot} multiplier");
             }
             Assert.That(broken[1], Is.EqualTo(broken[0]), "the same sticks broke in the same order");
             Assert.That(broken[0], Is.Not.Empty, "the heavy corner broke sticks: the yield pass ran");

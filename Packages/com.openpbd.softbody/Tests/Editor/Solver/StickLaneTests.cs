@@ -17,16 +17,6 @@ namespace OpenPbd.Editor.Tests.Solver
     {
         const float InvH = 1200f;
 
-        static void SameBits(float expected, float actual, string what) =>
-            Assert.That(math.asint(actual), Is.EqualTo(math.asint(expected)), $"{what}: {expected:R} expected, got {actual:R}");
-
-        static void SameBits(float3 expected, float3 actual, string what)
-        {
-            SameBits(expected.x, actual.x, what + ".x");
-            SameBits(expected.y, actual.y, what + ".y");
-            SameBits(expected.z, actual.z, what + ".z");
-        }
-
         struct Case
         {
             public float3 Dxa, Dxb, Offset;
@@ -100,8 +90,8 @@ namespace OpenPbd.Editor.Tests.Solver
                 for (int i = 0; i < 4; i++)
                 {
                     StickCorrection expected = i < used ? Scalar(cases[i]) : StickCorrection.None;
-                    SameBits(expected.DeltaLambda, k.DeltaLambda[i], $"group {n} lane {i} delta-lambda");
-                    SameBits(expected.Direction, new float3(k.DirectionX[i], k.DirectionY[i], k.DirectionZ[i]), $"group {n} lane {i} n");
+                    BitAssert.SameBits(expected.DeltaLambda, k.DeltaLambda[i], $"group {n} lane {i} delta-lambda");
+                    BitAssert.SameBits(expected.Direction, new float3(k.DirectionX[i], k.DirectionY[i], k.DirectionZ[i]), $"group {n} lane {i} n");
                     if (i < used) { if (expected.DeltaLambda == 0f) skipped++; else acted++; }
                 }
             }
@@ -139,8 +129,8 @@ namespace OpenPbd.Editor.Tests.Solver
             Assert.That(b.DeltaLambda.w, Is.EqualTo(expected).Within(1e-6f * math.abs(expected)));
             for (int i = 0; i < 4; i++)
             {
-                SameBits(Scalar(cases[i]).DeltaLambda, a.DeltaLambda[i], $"case {i}");
-                SameBits(Scalar(cases[4 + i]).DeltaLambda, b.DeltaLambda[i], $"case {4 + i}");
+                BitAssert.SameBits(Scalar(cases[i]).DeltaLambda, a.DeltaLambda[i], $"case {i}");
+                BitAssert.SameBits(Scalar(cases[4 + i]).DeltaLambda, b.DeltaLambda[i], $"case {4 + i}");
             }
         }
 
@@ -185,8 +175,8 @@ namespace OpenPbd.Editor.Tests.Solver
                 StickLaneProjection.ProjectBatch(start, end, lanes.Positions, lanes.Displacements, lanes.InverseMasses, lanes.Sticks, lanes.Lambdas, Context);
                 for (int slot = start; slot < end; slot++)
                     StickProjection.Project(slot, scalar.Positions, scalar.Displacements, scalar.InverseMasses, scalar.Sticks, scalar.Lambdas, Context);
-                for (int i = 0; i < lanes.ParticleCount; i++) SameBits(scalar.Displacements[i], lanes.Displacements[i], $"batch {b} particle {i}");
-                for (int s = 0; s < lanes.StickCount; s++) SameBits(scalar.Lambdas[s], lanes.Lambdas[s], $"batch {b} slot {s} lambda");
+                for (int i = 0; i < lanes.ParticleCount; i++) BitAssert.SameBits(scalar.Displacements[i], lanes.Displacements[i], $"batch {b} particle {i}");
+                for (int s = 0; s < lanes.StickCount; s++) BitAssert.SameBits(scalar.Lambdas[s], lanes.Lambdas[s], $"batch {b} slot {s} lambda");
             }
             int tails = 0;
             for (int b = 0; b < lanes.BatchCount; b++) if ((lanes.BatchStart(b + 1) - lanes.BatchStart(b)) % 4 != 0) tails++;
@@ -203,8 +193,8 @@ namespace OpenPbd.Editor.Tests.Solver
             StickLaneProjection.ProjectGroup(0, 1, system.Positions, system.Displacements, system.InverseMasses, system.Sticks, system.Lambdas, Context);
             Stick s = system.Sticks[0];
             for (int i = 0; i < system.ParticleCount; i++)
-                if (i != s.A && i != s.B) SameBits(before[i], system.Displacements[i], $"particle {i} untouched");
-            for (int slot = 1; slot < system.StickCount; slot++) SameBits(lambdas[slot], system.Lambdas[slot], $"slot {slot} untouched");
+                if (i != s.A && i != s.B) BitAssert.SameBits(before[i], system.Displacements[i], $"particle {i} untouched");
+            for (int slot = 1; slot < system.StickCount; slot++) BitAssert.SameBits(lambdas[slot], system.Lambdas[slot], $"slot {slot} untouched");
         }
 
         [Test]
@@ -247,7 +237,7 @@ namespace OpenPbd.Editor.Tests.Solver
             foreach (var (workers, scheduling) in new[] { (0, StickScheduling.JobPerBatch), (JobsUtility.JobWorkerMaximumCount, StickScheduling.JobPerBatch), (JobsUtility.JobWorkerMaximumCount, StickScheduling.Auto) })
             {
                 float3[] other = RunCloth(workers, scheduling);
-                for (int i = 0; i < reference.Length; i++) SameBits(reference[i], other[i], $"{workers} workers, {scheduling}: particle {i}");
+                for (int i = 0; i < reference.Length; i++) BitAssert.SameBits(reference[i], other[i], $"{workers} workers, {scheduling}: particle {i}");
             }
             Assert.That(reference[reference.Length - 1].y, Is.LessThan(-0.01f), "the cloth fell");
         }

@@ -1,0 +1,19 @@
+using NUnit.Framework;
+using Unity.Mathematics;
+
+namespace OpenPbd.Editor.Tests.Solver
+{
+    /// <summary>Bit-for-bit equality of floats (NaN payloads and signed zeros included), for the determinism tests.</summary>
+    static class BitAssert
+    {
+        public static void SameBits(float expected, float actual, string what) =>
+            Assert.That(math.asint(actual), Is.EqualTo(math.asint(expected)), $"{what}: {expected:R} expected, got {actual:R}");
+
+        public static void SameBits(float3 expected, float3 actual, string what)
+        {
+            SameBits(expected.x, actual.x, what + ".x");
+            SameBits(expected.y, actual.y, what + ".y");
+            SameBits(expected.z, actual.z, what + ".z");
+        }
+    }
+}
