@@ -12,7 +12,8 @@ namespace OpenPbd.IO
     public sealed class ParticleConfig
     {
         public SolverSettings Solver;
-        public readonly List<string> ParticleIds = new List<string>();
+        /// <summary>The particles' ids by index (numbered ids, "p0", "p1", ..., are held as a prefix and a count).</summary>
+        public readonly ParticleIdList ParticleIds = new ParticleIdList();
         public readonly List<Particle> Particles = new List<Particle>();
         public readonly List<Stick> Sticks = new List<Stick>();
         public readonly List<Pin> Pins = new List<Pin>();

@@ -126,8 +126,9 @@ namespace OpenPbd.IO
         }
 
         /// <summary>The graph's particle ids when they name every particle once, otherwise "p0", "p1", ...</summary>
-        static List<string> IdsOf(ParticleConfig config)
+        static IReadOnlyList<string> IdsOf(ParticleConfig config)
         {
+            if (config.ParticleIds.Count == config.Particles.Count && config.ParticleIds.IsNumbered) return config.ParticleIds; // distinct, none empty
             if (config.ParticleIds.Count == config.Particles.Count)
             {
                 var seen = new HashSet<string>();

@@ -1,0 +1,125 @@
+using System;
+using System.Collections;
+using System.Collections.Generic;
+using System.Globalization;
+
+namespace OpenPbd.IO
+{
+    /// <summary>
+    /// The particles' ids by particle index. While every id is one prefix and its particle's index in decimal ("p0",
+    /// "p1", ... or "0", "1", ...: generated bodies and <see cref="ParticleConfigWriter"/> write them so), the list holds
+    /// no string at all, only the prefix and the count, and builds an id when it is asked for one; the first id that
+    /// breaks the pattern turns it into a plain list of strings. Either way it answers as a
+    /// <see cref="List{T}"/> of the same ids would.
+    /// <para>
+    /// Why: a body of a million particles would otherwise keep a million small strings alive, which every garbage
+    /// collection of the load (and, in Unity, of the game after it) has to mark; the numbered form keeps none.
+    /// </para>
+    /// </summary>
+    public sealed class ParticleIdList : IReadOnlyList<string>
+    {
+        List<string> m_Ids;   // null while the ids are numbered
+        string m_Prefix;      // the numbered ids' prefix, set by the first id ("p0": "p")
+        int m_Count;          // the numbered ids' count
+
+        /// <summary>Whether every id so far is the prefix and its index (true for an empty list).</summary>
+        public bool IsNumbered => m_Ids == null;
+
+        public int Count => m_Ids?.Count ?? m_Count;
+
+        /// <summary>The id of particle <paramref name="index"/> (a numbered id is built anew on each call).</summary>
+        public string this[int index]
+        {
+            get
+            {
+                if (m_Ids != null) return m_Ids[index];
+                if ((uint)index >= (uint)m_Count) throw new ArgumentOutOfRangeException(nameof(index), index, $"the list holds {m_Count} ids");
+                return m_Prefix + index.ToString(CultureInfo.InvariantCulture);
+            }
+            set
+            {
+                if (m_Ids == null)
+                {
+                    if ((uint)index >= (uint)m_Count) throw new ArgumentOutOfRangeException(nameof(index), index, $"the list holds {m_Count} ids");
+                    if (NumberedIndexOf(value) == index) return;
+                    Unnumber();
+                }
+                m_Ids[index] = value;
+            }
+        }
+
+        public void Add(string id)
+        {
+            if (m_Ids == null)
+            {
+                if (IsNext(id))
+                {
+                    if (m_Count == 0) m_Prefix = id.Substring(0, id.Length - 1);
+                    m_Count++;
+                    return;
+                }
+                Unnumber();
+            }
+            m_Ids.Add(id);
+        }
+
+        /// <summary>Whether adding <paramref name="id"/> would keep the list numbered.</summary>
+        public bool IsNext(string id)
+        {
+            if (m_Ids != null || id == null) return false;
+            if (m_Count == 0) return id.Length > 0 && id[id.Length - 1] == '0';
+            return Number(id, m_Prefix.Length) == m_Count && id.StartsWith(m_Prefix, StringComparison.Ordinal);
+        }
+
+        /// <summary>The index of the first particle with id <paramref name="id"/>, or -1.</summary>
+        public int IndexOf(string id) => m_Ids != null ? m_Ids.IndexOf(id) : NumberedIndexOf(id);
+
+        public bool Contains(string id) => IndexOf(id) >= 0;
+
+        public void Clear()
+        {
+            m_Ids = null;
+            m_Prefix = null;
+            m_Count = 0;
+        }
+
+        public IEnumerator<string> GetEnumerator()
+        {
+            int count = Count;
+            for (int i = 0; i < count; i++) yield return this[i];
+        }
+
+        IEnumerator IEnumerable.GetEnumerator() => GetEnumerator();
+
+        /// <summary>While numbered: the index that <paramref name="id"/> names, or -1 when it names none of the list.</summary>
+        int NumberedIndexOf(string id)
+        {
+            if (id == null || m_Count == 0) return -1;
+            int index = Number(id, m_Prefix.Length);
+            return index >= 0 && index < m_Count && id.StartsWith(m_Prefix, StringComparison.Ordinal) ? index : -1;
+        }
+
+        /// <summary>Turns the numbered ids into strings, for an id that breaks the pattern.</summary>
+        void Unnumber()
+        {
+            if (m_Ids != null) return;
+            m_Ids = new List<string>(m_Count + 1);
+            for (int i = 0; i < m_Count; i++) m_Ids.Add(m_Prefix + i.ToString(CultureInfo.InvariantCulture));
+        }
+
+        /// <summary>The number that <paramref name="id"/> writes from <paramref name="start"/> to its end, in decimal without leading zeros; -1 when it is not one below 2^31.</summary>
+        static int Number(string id, int start)
+        {
+            int length = id.Length - start;
+            if (length <= 0 || length > 10 || (id[start] == '0' && length > 1)) return -1;
+            long n = 0;
+            for (int i = start; i < id.Length; i++)
+            {
+                char c = id[i];
+                if (c < '0' || c > '9') return -1;
+                n = n * 10 + (c - '0');
+            }
+            return n <= int.MaxValue ? (int)n : -1;
+        }
+    }
+}
