@@ -26,6 +26,15 @@ namespace OpenPbd.IO
 
         static readonly string[] RootKeys = { "format", "version", "solver", "defaults", "particles", "sticks", "colliders" };
 
+        /// <summary>
+        /// Texts of at least this many bytes (characters, for <see cref="Read(string, string)"/>) are tokenized by
+        /// Newtonsoft's reader on a second thread, a few thousand tokens ahead, while the calling thread builds the
+        /// configuration: a large body loads in about the tokenizer's time instead of the sum of the two. The result,
+        /// messages included, is the same either way, and progress is reported on the calling thread. 0: always;
+        /// <see cref="long.MaxValue"/>: never. Where threads cannot be started (WebGL), the calling thread tokenizes.
+        /// </summary>
+        public static long BackgroundTokenizerBytes { get; set; } = 4L << 20;
+
         const string Expected = "expected a JSON object {\"format\": \"openpbd-softbody\", \"version\": 1, \"particles\": [...], ...}";
 
         /// <summary>
@@ -55,11 +64,22 @@ namespace OpenPbd.IO
             return Read(new StringReader(json), source, json.Length, null, null);
         }
 
+        /// <summary>
+        /// Reads from <paramref name="text"/> (a stream's reader, say), which is closed afterwards. <paramref name="size"/> is
+        /// its length in bytes or characters when known (0 otherwise): it decides whether a second thread tokenizes
+        /// (<see cref="BackgroundTokenizerBytes"/>), in which case <paramref name="text"/> is read on that thread.
+        /// </summary>
+        public static ConfigReadResult Read(TextReader text, string source, long size)
+        {
+            if (text == null) throw new ArgumentNullException(nameof(text));
+            return Read(text, source, size, null, null);
+        }
+
         static ConfigReadResult Read(TextReader text, string source, long size, Func<long> bytesRead, Action<long, long> progress)
         {
             var messages = new ConfigMessages(source);
             var config = new ParticleConfig { Solver = OpenPbd.Solver.SolverSettings.Default };
-            using (var cursor = new JsonCursor(text, size, bytesRead, progress, Names))
+            using (var cursor = new JsonCursor(text, size, bytesRead, progress, Names, size >= BackgroundTokenizerBytes))
             {
                 try { ReadRoot(cursor, messages, config); }
                 catch (Exception e) when (JsonCursor.IsSyntaxError(e))

@@ -70,34 +70,47 @@ namespace OpenPbd.IO.Json
             public int Index;    // the current item of an array, -1 before the first
         }
 
-        readonly CountingReader m_Text;
-        readonly Tokenizer m_Reader;
+        readonly JsonTokenSource m_Source;
+        readonly long m_TotalBytes;
+        readonly Action<long, long> m_Progress;
+        long m_NextReport = ProgressStep;
         readonly Level[] m_Levels = new Level[MaxDepth + 2];
         int m_Depth;
         bool m_SawComment;
+        JsonTokenChunk m_Chunk;
+        int m_Next;
 
-        public JsonCursor(TextReader text, long totalBytes, Func<long> bytesRead, Action<long, long> progress, JsonNameTable names)
+        /// <summary>Progress is reported at most once per this many bytes, and once at the end.</summary>
+        const long ProgressStep = 1 << 20;
+
+        /// <param name="text">The text, read (and closed on <see cref="Dispose"/>) by the token source.</param>
+        /// <param name="totalBytes">The text's size, for progress.</param>
+        /// <param name="bytesRead">Bytes of the source consumed so far (called on the tokenizing thread), or null.</param>
+        /// <param name="progress">Called on this thread with bytes read and the total (see <see cref="ProgressStep"/>), or null.</param>
+        /// <param name="names">The property names to read without allocating.</param>
+        /// <param name="background">Whether a second thread tokenizes ahead (<see cref="JsonTokenSource"/>).</param>
+        public JsonCursor(TextReader text, long totalBytes, Func<long> bytesRead, Action<long, long> progress, JsonNameTable names, bool background)
         {
-            m_Text = new CountingReader(text, totalBytes, bytesRead, progress);
-            m_Reader = new Tokenizer(m_Text)
-            {
-                MaxDepth = MaxDepth,
-                DateParseHandling = DateParseHandling.None,
-                FloatParseHandling = FloatParseHandling.Double,
-                PropertyNameTable = names,
-            };
+            m_TotalBytes = totalBytes;
+            m_Progress = progress;
+            m_Source = new JsonTokenSource(text, progress == null ? null : bytesRead, names, background);
         }
 
         JsonToken m_Token;
+        object m_Value;
+        int m_Line, m_Column;
 
-        /// <summary>The current token (kept here: at the end of the text it is None) and its value (the tokenizer's, a field read: <see cref="Tokenizer"/> is sealed).</summary>
+        /// <summary>The current token (at the end of the text it is None), its value, and the line and column after it (at the end: where the text ended).</summary>
         public JsonToken Token => m_Token;
-        public object Value => m_Reader.Value;
-        public int Line => m_Reader.LineNumber;
-        public int Column => m_Reader.LinePosition;
+        public object Value => m_Value;
+        public int Line => m_Line;
+        public int Column => m_Column;
+
+        /// <summary>Whether the tokens come from a second thread.</summary>
+        public bool TokenizesInBackground => m_Source.InBackground;
 
         /// <summary>Whether the text held no characters at all, and whether it held comments.</summary>
-        public bool TextWasEmpty => m_Text.CharsRead == 0;
+        public bool TextWasEmpty => m_Chunk != null && m_Chunk.IsLast && m_Chunk.CharsRead == 0;
         public bool SawComment => m_SawComment;
 
         /// <summary>
@@ -107,10 +120,9 @@ namespace OpenPbd.IO.Json
         /// </summary>
         public bool Read()
         {
-            if (!m_Reader.Read()) return End();
-            var token = m_Reader.TokenType;
+            if (!NextToken()) return End();
+            var token = m_Token;
             if (token == JsonToken.Comment && (token = SkipComments()) == JsonToken.None) return End();
-            m_Token = token;
             // Newtonsoft also reads JavaScript that is not JSON: a constructor "new Date(1)", "undefined".
             if (token == JsonToken.StartConstructor || token == JsonToken.EndConstructor || token == JsonToken.Undefined) throw NotJson(token);
             Track();
@@ -120,20 +132,57 @@ namespace OpenPbd.IO.Json
         JsonToken SkipComments()
         {
             m_SawComment = true;
-            while (m_Reader.Read())
-                if (m_Reader.TokenType != JsonToken.Comment) return m_Reader.TokenType;
+            while (NextToken())
+                if (m_Token != JsonToken.Comment) return m_Token;
             return JsonToken.None;
+        }
+
+        /// <summary>
+        /// Moves to the source's next token; false at the end of the text (the line and column then say where it ended);
+        /// rethrows, on this thread, what the tokenizer threw there. Reports progress as each chunk comes.
+        /// </summary>
+        bool NextToken()
+        {
+            if (m_Chunk == null || m_Next == m_Chunk.Count)
+            {
+                if (m_Chunk != null && m_Chunk.IsLast)
+                {
+                    m_Line = m_Chunk.EndLine;
+                    m_Column = m_Chunk.EndColumn;
+                    m_Chunk.Error?.Throw();
+                    return false;
+                }
+                m_Chunk = m_Source.Next(m_Chunk);
+                m_Next = 0;
+                Report(m_Chunk.Bytes);
+                return NextToken();
+            }
+            ref readonly var t = ref m_Chunk.Tokens[m_Next++];
+            m_Token = t.Token;
+            m_Value = t.Value;
+            m_Line = t.Line;
+            m_Column = t.Column;
+            return true;
+        }
+
+        void Report(long bytes)
+        {
+            if (m_Progress == null || bytes < m_NextReport || bytes >= m_TotalBytes) return; // the end is reported once, by End
+            m_Progress(bytes, m_TotalBytes);
+            m_NextReport = bytes + ProgressStep;
         }
 
         bool End()
         {
             m_Token = JsonToken.None;
+            m_Value = null;
             if (m_Depth > 0) throw Truncated(null);
-            m_Text.Finish();
+            if (m_Progress != null && m_NextReport != long.MaxValue) m_Progress(m_TotalBytes, m_TotalBytes); // the last report: everything was read
+            m_NextReport = long.MaxValue;
             return false;
         }
 
-        JsonSyntaxException NotJson(JsonToken token) => new JsonSyntaxException(Path, m_Reader.LineNumber, m_Reader.LinePosition, token == JsonToken.Undefined
+        JsonSyntaxException NotJson(JsonToken token) => new JsonSyntaxException(Path, m_Line, m_Column, token == JsonToken.Undefined
             ? "invalid JSON: undefined is JavaScript, not JSON (use null or leave the property out)"
             : "invalid JSON: a constructor (new Name(...)) is JavaScript, not JSON");
 
@@ -148,7 +197,7 @@ namespace OpenPbd.IO.Json
 
         JsonSyntaxException Syntax(JsonReaderException e)
         {
-            if (m_Text.SawEnd) return Truncated(e.Message.StartsWith("Unterminated string", StringComparison.Ordinal) ? "string" : null);
+            if (m_Chunk != null && m_Chunk.IsLast && m_Chunk.SawEnd) return Truncated(e.Message.StartsWith("Unterminated string", StringComparison.Ordinal) ? "string" : null);
             string what = e.Message.Contains("MaxDepth") ? $"nested deeper than {MaxDepth} levels" : FirstSentence(e.Message);
             return new JsonSyntaxException(e.Path ?? "", e.LineNumber, e.LinePosition, "invalid JSON: " + what);
         }
@@ -158,7 +207,7 @@ namespace OpenPbd.IO.Json
             switch (m_Token)
             {
                 case JsonToken.PropertyName:
-                    m_Levels[m_Depth - 1].Name = (string)m_Reader.Value;
+                    m_Levels[m_Depth - 1].Name = (string)m_Value;
                     return;
                 case JsonToken.EndObject:
                 case JsonToken.EndArray:
@@ -174,7 +223,7 @@ namespace OpenPbd.IO.Json
         {
             string kind = what ?? (m_Depth > 0 && m_Levels[m_Depth - 1].IsArray ? "array" : "object");
             string inside = what == "string" ? Path : ContainerPath();
-            return new JsonSyntaxException(inside, m_Reader.LineNumber, m_Reader.LinePosition,
+            return new JsonSyntaxException(inside, m_Line, m_Column,
                 $"the file ends inside {(inside.Length == 0 ? "the root object" : inside)} (unterminated {kind})");
         }
 
@@ -272,83 +321,6 @@ namespace OpenPbd.IO.Json
             return cut > 0 ? message.Substring(0, cut) : message;
         }
 
-        public void Dispose() => ((IDisposable)m_Reader).Dispose();
-
-        /// <summary>
-        /// Newtonsoft's tokenizer as a sealed type, so that the cursor's calls (three per token: Read, TokenType, Value)
-        /// are direct and its small getters inline, where calls through <see cref="JsonTextReader"/> stay virtual
-        /// without a profile-guided JIT (Unity's Mono and IL2CPP, the harness's benchmarks).
-        /// </summary>
-        sealed class Tokenizer : JsonTextReader
-        {
-            public Tokenizer(TextReader text) : base(text) { }
-        }
-
-        /// <summary>
-        /// Passes the text through, noting whether its end was reached and how many characters were read, and reports
-        /// progress (bytes read of the total) at most once per megabyte, from the buffer refills, never per token.
-        /// </summary>
-        sealed class CountingReader : TextReader
-        {
-            const long ProgressStep = 1 << 20;
-            readonly TextReader m_Inner;
-            readonly long m_Total;
-            readonly Func<long> m_BytesRead;
-            readonly Action<long, long> m_Progress;
-            long m_NextReport = ProgressStep;
-
-            public CountingReader(TextReader inner, long total, Func<long> bytesRead, Action<long, long> progress)
-            {
-                m_Inner = inner;
-                m_Total = total;
-                m_BytesRead = bytesRead;
-                m_Progress = progress;
-            }
-
-            public long CharsRead { get; private set; }
-            public bool SawEnd { get; private set; }
-
-            public override int Peek() => m_Inner.Peek();
-
-            public override int Read()
-            {
-                int c = m_Inner.Read();
-                Count(c < 0 ? 0 : 1);
-                return c;
-            }
-
-            public override int Read(char[] buffer, int index, int count)
-            {
-                int n = m_Inner.Read(buffer, index, count);
-                Count(n);
-                return n;
-            }
-
-            void Count(int n)
-            {
-                if (n == 0) { SawEnd = true; return; }
-                CharsRead += n;
-                if (m_Progress == null) return;
-                long bytes = m_BytesRead();
-                if (bytes >= m_NextReport)
-                {
-                    m_Progress(bytes, m_Total);
-                    m_NextReport = bytes + ProgressStep;
-                }
-            }
-
-            /// <summary>The last report: everything was read.</summary>
-            public void Finish()
-            {
-                if (m_Progress != null && m_NextReport != long.MaxValue) m_Progress(m_Total, m_Total);
-                m_NextReport = long.MaxValue;
-            }
-
-            protected override void Dispose(bool disposing)
-            {
-                if (disposing) m_Inner.Dispose();
-                base.Dispose(disposing);
-            }
-        }
+        public void Dispose() => m_Source.Dispose();
     }
 }
