@@ -241,9 +241,10 @@ namespace OpenPbd.Solver
         }
 
         /// <summary>
-        /// The pairs (a &lt; b, in order) whose bounds may meet along x within any pair's margin: members sorted by their
-        /// bounds' low x, each swept against those starting before its high x plus the largest margin it can have with any
-        /// other. O(n log n + pairs) for bodies spread over the scene, where testing every pair is O(n^2).
+        /// The pairs (a &lt; b, in order) whose bounds may meet within any pair's margin: members sorted by their bounds' low
+        /// x, each swept against those starting before its high x plus the largest margin it can have with any other, and
+        /// kept when their y and z ranges meet within it too. O(n log n + pairs) for bodies spread over the scene, where
+        /// testing every pair is O(n^2); bodies that share an x range but lie apart in y or z give no candidate.
         /// </summary>
         void SweepAndPrune(IReadOnlyList<WorldMember> members)
         {
@@ -263,12 +264,21 @@ namespace OpenPbd.Solver
             {
                 int a = m_Order[i];
                 float reach = (m_Speeds[a] + fastest) * longest + radius; // >= Margin(a, any b): float rounding is monotonic
-                double end = m_Bounds[a].Max.x + reach * 1.001 + 1e-6;   // slack for Near's differently rounded comparison
+                double slack = reach * 1.001 + 1e-6;                      // for Near's differently rounded comparison
+                double end = m_Bounds[a].Max.x + slack;
                 for (int j = i + 1; j < n && m_LowX[j] <= end; j++)
-                    m_Candidates.Add(new int2(math.min(a, m_Order[j]), math.max(a, m_Order[j])));
+                {
+                    int b = m_Order[j];
+                    if (!Meet(m_Bounds[a].Min.y, m_Bounds[a].Max.y, m_Bounds[b].Min.y, m_Bounds[b].Max.y, slack) ||
+                        !Meet(m_Bounds[a].Min.z, m_Bounds[a].Max.z, m_Bounds[b].Min.z, m_Bounds[b].Max.z, slack)) continue;
+                    m_Candidates.Add(new int2(math.min(a, b), math.max(a, b)));
+                }
             }
             m_Candidates.Sort(s_PairOrder); // the order testing every pair gave: contacts are projected in it
         }
+
+        /// <summary>Whether the ranges [lo1, hi1] and [lo2, hi2] come within <paramref name="slack"/> of each other.</summary>
+        static bool Meet(double lo1, double hi1, double lo2, double hi2, double slack) => lo2 <= hi1 + slack && lo1 <= hi2 + slack;
 
         sealed class PairOrder : IComparer<int2>
         {
