@@ -32,6 +32,9 @@ namespace OpenPbd.IO
         /// configuration: a large body loads in about the tokenizer's time instead of the sum of the two. The result,
         /// messages included, is the same either way, and progress is reported on the calling thread. 0: always;
         /// <see cref="long.MaxValue"/>: never. Where threads cannot be started (WebGL), the calling thread tokenizes.
+        /// A <see cref="TextReader"/> given to <see cref="Read(TextReader, string, long)"/> is then read on that second
+        /// thread: it must not need the calling thread (a Unity API) nor block for long (a read that stops early waits for
+        /// the tokenizer's current chunk).
         /// </summary>
         public static long BackgroundTokenizerBytes { get; set; } = 4L << 20;
 

@@ -10,22 +10,26 @@ namespace OpenPbd.IO
     /// "p1", ... or "0", "1", ...: generated bodies and <see cref="ParticleConfigWriter"/> write them so), the list holds
     /// no string at all, only the prefix and the count, and builds an id when it is asked for one; the first id that
     /// breaks the pattern turns it into a plain list of strings. Either way it answers as a
-    /// <see cref="List{T}"/> of the same ids would.
+    /// <see cref="List{T}"/> of the same ids would (an <see cref="IList{T}"/>; enumerating it while it changes throws, as
+    /// a list's enumerator does), except that a numbered id read twice is two equal strings, not one instance.
     /// <para>
     /// Why: a body of a million particles would otherwise keep a million small strings alive, which every garbage
     /// collection of the load (and, in Unity, of the game after it) has to mark; the numbered form keeps none.
     /// </para>
     /// </summary>
-    public sealed class ParticleIdList : IReadOnlyList<string>
+    public sealed class ParticleIdList : IList<string>, IReadOnlyList<string>
     {
         List<string> m_Ids;   // null while the ids are numbered
         string m_Prefix;      // the numbered ids' prefix, set by the first id ("p0": "p")
         int m_Count;          // the numbered ids' count
+        int m_Version;        // changes with every change, for the enumerator
 
         /// <summary>Whether every id so far is the prefix and its index (true for an empty list).</summary>
         public bool IsNumbered => m_Ids == null;
 
         public int Count => m_Ids?.Count ?? m_Count;
+
+        public bool IsReadOnly => false;
 
         /// <summary>The id of particle <paramref name="index"/> (a numbered id is built anew on each call).</summary>
         public string this[int index]
@@ -41,15 +45,18 @@ namespace OpenPbd.IO
                 if (m_Ids == null)
                 {
                     if ((uint)index >= (uint)m_Count) throw new ArgumentOutOfRangeException(nameof(index), index, $"the list holds {m_Count} ids");
+                    m_Version++;
                     if (NumberedIndexOf(value) == index) return;
                     Unnumber();
                 }
                 m_Ids[index] = value;
+                m_Version++;
             }
         }
 
         public void Add(string id)
         {
+            m_Version++;
             if (m_Ids == null)
             {
                 if (IsNext(id))
@@ -63,8 +70,43 @@ namespace OpenPbd.IO
             m_Ids.Add(id);
         }
 
+        /// <summary>Inserts <paramref name="id"/> at <paramref name="index"/> (at the end: <see cref="Add"/>).</summary>
+        public void Insert(int index, string id)
+        {
+            if ((uint)index > (uint)Count) throw new ArgumentOutOfRangeException(nameof(index), index, $"the list holds {Count} ids");
+            if (index == Count) { Add(id); return; }
+            Unnumber();
+            m_Ids.Insert(index, id);
+            m_Version++;
+        }
+
+        public void RemoveAt(int index)
+        {
+            if ((uint)index >= (uint)Count) throw new ArgumentOutOfRangeException(nameof(index), index, $"the list holds {Count} ids");
+            m_Version++;
+            if (m_Ids == null && index == m_Count - 1) { m_Count--; return; } // the last numbered id: still numbered
+            Unnumber();
+            m_Ids.RemoveAt(index);
+        }
+
+        /// <summary>Removes the first particle id equal to <paramref name="id"/>; false when there is none.</summary>
+        public bool Remove(string id)
+        {
+            int index = IndexOf(id);
+            if (index < 0) return false;
+            RemoveAt(index);
+            return true;
+        }
+
+        public void CopyTo(string[] array, int arrayIndex)
+        {
+            if (array == null) throw new ArgumentNullException(nameof(array));
+            if (arrayIndex < 0 || array.Length - arrayIndex < Count) throw new ArgumentException($"the array holds fewer than {Count} ids from {arrayIndex}", nameof(arrayIndex));
+            for (int i = 0; i < Count; i++) array[arrayIndex + i] = this[i];
+        }
+
         /// <summary>Whether adding <paramref name="id"/> would keep the list numbered.</summary>
-        public bool IsNext(string id)
+        internal bool IsNext(string id)
         {
             if (m_Ids != null || id == null) return false;
             if (m_Count == 0) return id.Length > 0 && id[id.Length - 1] == '0';
@@ -78,6 +120,7 @@ namespace OpenPbd.IO
 
         public void Clear()
         {
+            m_Version++;
             m_Ids = null;
             m_Prefix = null;
             m_Count = 0;
@@ -85,8 +128,13 @@ namespace OpenPbd.IO
 
         public IEnumerator<string> GetEnumerator()
         {
-            int count = Count;
-            for (int i = 0; i < count; i++) yield return this[i];
+            int version = m_Version;
+            for (int i = 0; ; i++)
+            {
+                if (version != m_Version) throw new InvalidOperationException("the particle ids were changed during the enumeration");
+                if (i >= Count) yield break;
+                yield return this[i];
+            }
         }
 
         IEnumerator IEnumerable.GetEnumerator() => GetEnumerator();

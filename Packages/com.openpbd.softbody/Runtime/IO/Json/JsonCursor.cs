@@ -106,9 +106,6 @@ namespace OpenPbd.IO.Json
         public int Line => m_Line;
         public int Column => m_Column;
 
-        /// <summary>Whether the tokens come from a second thread.</summary>
-        public bool TokenizesInBackground => m_Source.InBackground;
-
         /// <summary>Whether the text held no characters at all, and whether it held comments.</summary>
         public bool TextWasEmpty => m_Chunk != null && m_Chunk.IsLast && m_Chunk.CharsRead == 0;
         public bool SawComment => m_SawComment;

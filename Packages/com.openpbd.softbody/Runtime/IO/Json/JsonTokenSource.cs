@@ -48,6 +48,9 @@ namespace OpenPbd.IO.Json
         /// <summary>Tokens per chunk: few handoffs between the threads (each a lock and maybe a wake-up); small when the caller fills its own.</summary>
         const int PipeChunkSize = 16384, PipeChunks = 3, OwnChunkSize = 1024;
 
+        /// <summary>A chunk also ends once this many characters were read for it, so that progress (per chunk) comes at least this often between tokens.</summary>
+        const long CharsPerChunk = 256 * 1024;
+
         readonly CountingReader m_Text;
         readonly Tokenizer m_Reader;
         readonly Func<long> m_BytesRead;
@@ -78,18 +81,20 @@ namespace OpenPbd.IO.Json
             if (m_Thread == null) m_Own = new JsonTokenChunk(OwnChunkSize);
         }
 
-        /// <summary>Whether a second thread tokenizes (false: the caller does, chunk by chunk).</summary>
-        public bool InBackground => m_Thread != null;
-
+        /// <summary>The producer thread, started; null where threads cannot be started, and the caller tokenizes.</summary>
         Thread StartProducer()
         {
+#if UNITY_WEBGL && !UNITY_EDITOR
+            return null; // no threads in a WebGL player
+#else
             var thread = new Thread(Produce) { IsBackground = true, Name = "OpenPBD JSON tokenizer" };
             try { thread.Start(); }
-            catch (Exception e) when (e is NotSupportedException || e is ThreadStateException || e is OutOfMemoryException)
+            catch (Exception) // Mono and IL2CPP throw a plain SystemException ("Thread creation failed.") where threads are missing
             {
-                return null; // no threads here (WebGL): the caller tokenizes
+                return null;
             }
             return thread;
+#endif
         }
 
         /// <summary>
@@ -154,7 +159,7 @@ namespace OpenPbd.IO.Json
             chunk.Count = 0;
             chunk.Ended = false;
             chunk.Error = null;
-            try { chunk.Ended = Copy(m_Reader, chunk); }
+            try { chunk.Ended = Copy(m_Reader, m_Text, chunk); }
             catch (Exception e) { chunk.Error = ExceptionDispatchInfo.Capture(e); }
             if (chunk.IsLast)
             {
@@ -166,11 +171,12 @@ namespace OpenPbd.IO.Json
             chunk.Bytes = m_BytesRead?.Invoke() ?? -1;
         }
 
-        /// <summary>Copies tokens until the chunk is full (false) or the text ends (true); no try region in this loop.</summary>
-        static bool Copy(Tokenizer reader, JsonTokenChunk chunk)
+        /// <summary>Copies tokens until the chunk is full or has its characters (false), or the text ends (true); no try region in this loop.</summary>
+        static bool Copy(Tokenizer reader, CountingReader text, JsonTokenChunk chunk)
         {
             var tokens = chunk.Tokens;
-            while (chunk.Count < tokens.Length)
+            long stop = text.CharsRead + CharsPerChunk;
+            while (chunk.Count < tokens.Length && text.CharsRead < stop)
             {
                 if (!reader.Read()) return true;
                 ref var t = ref tokens[chunk.Count++];
@@ -182,7 +188,7 @@ namespace OpenPbd.IO.Json
             return false;
         }
 
-        /// <summary>Stops the producer (waiting for the chunk it is filling), then closes the text.</summary>
+        /// <summary>Stops the producer (waiting for the chunk it is filling: a text reader that blocks holds this up), then closes the text.</summary>
         public void Dispose()
         {
             if (m_Thread != null)

@@ -28,7 +28,8 @@ namespace OpenPbd.IO.Json
             {
                 if (index == m_Ids.Count && m_Ids.IsNext(id)) return -1; // numbered ids are distinct
                 m_Map = new Dictionary<string, int>();
-                for (int i = 0; i < m_Ids.Count; i++) m_Map.Add(m_Ids[i], i);
+                for (int i = 0; i < m_Ids.Count; i++)
+                    if (m_Ids[i] != null) m_Map.TryAdd(m_Ids[i], i); // the first particle of an id keeps it
             }
             if (id == null) return -1;
             return m_Map.TryAdd(id, index) ? -1 : m_Map[id]; // one lookup for the usual, new id

@@ -64,6 +64,7 @@ namespace OpenPbd.Editor.Tests.IO
             yield return large.Replace("\"b\": \"n1599\"", "\"b\": \"n1599\", \"kind\": sideways");
             foreach (int cut in new[] { 1, 10, 57, 200, small.Length - 3, small.Length / 2 }) yield return small.Substring(0, cut);
             for (int k = 1; k <= 12; k++) yield return large.Substring(0, large.Length * k / 13); // cut inside every part of the text
+            foreach (var t in AtChunkBoundaries(large)) yield return t;
             var random = new Random(7);
             for (int m = 0; m < 150; m++)
             {
@@ -81,6 +82,28 @@ namespace OpenPbd.Editor.Tests.IO
                 }
                 yield return new string(chars.ToArray());
             }
+        }
+
+        /// <summary>
+        /// The large text (on one line) cut, broken or given a comment right after token k, for k around every multiple of the
+        /// chunks' sizes (1024 tokens when the caller tokenizes, 16 384 on the second thread): the end, an error and a
+        /// run of comments each fall on a chunk's last token, its first, and beside them.
+        /// </summary>
+        static IEnumerable<string> AtChunkBoundaries(string text)
+        {
+            text = text.Replace('\n', ' ');
+            var ends = new List<int>(); // the column after each token (one line: the offset)
+            using (var reader = new Newtonsoft.Json.JsonTextReader(new StringReader(text)))
+                while (reader.Read()) ends.Add(reader.LinePosition);
+            Assert.That(ends.Count, Is.GreaterThan(2 * 16384 + 2), "fixture: the text spans three pipe chunks");
+            foreach (int m in new[] { 1024, 2048, 3072, 16384, 2 * 16384 })
+                for (int k = m - 1; k <= m + 1; k++)
+                {
+                    int at = ends[k - 1]; // after token k (counting from 1)
+                    yield return text.Substring(0, at);
+                    yield return text.Substring(0, at) + "#" + text.Substring(at);
+                    yield return text.Substring(0, at) + " /* a */ // b\n /* c */ " + text.Substring(at);
+                }
         }
 
         static string Describe(ConfigReadResult r)
@@ -143,23 +166,69 @@ namespace OpenPbd.Editor.Tests.IO
         }
 
         [Test]
-        public void ProgressComesOnTheCallingThread()
+        public void ProgressComesOnTheCallingThreadRisingAndEndsOnce([Values(0L, long.MaxValue)] long threshold)
         {
             string path = Path.Combine(Path.GetTempPath(), $"openpbd-bg-{Guid.NewGuid():N}.json");
             File.WriteAllText(path, Grid(300)); // about 6 MB
             try
             {
-                ParticleConfigReader.BackgroundTokenizerBytes = 0;
+                ParticleConfigReader.BackgroundTokenizerBytes = threshold;
                 int me = Thread.CurrentThread.ManagedThreadId;
                 var threads = new HashSet<int>();
                 var calls = new List<long>();
-                var r = ParticleConfigReader.ReadFile(path, (read, total) => { threads.Add(Thread.CurrentThread.ManagedThreadId); calls.Add(read); });
+                long size = new FileInfo(path).Length;
+                var r = ParticleConfigReader.ReadFile(path, (read, total) =>
+                {
+                    threads.Add(Thread.CurrentThread.ManagedThreadId);
+                    calls.Add(read);
+                    Assert.That(total, Is.EqualTo(size));
+                });
                 Assert.That(r.Succeeded, Is.True, string.Join("\n", r.Errors));
                 Assert.That(threads, Is.EqualTo(new[] { me }));
                 Assert.That(calls.Count, Is.GreaterThanOrEqualTo(3), "several megabytes");
-                Assert.That(calls[calls.Count - 1], Is.EqualTo(new FileInfo(path).Length));
+                Assert.That(calls.Count, Is.LessThanOrEqualTo(size / (1 << 20) + 2), "at most once per megabyte, and at the end");
+                for (int i = 1; i < calls.Count; i++) Assert.That(calls[i], Is.GreaterThan(calls[i - 1]), "rising, the end once");
+                Assert.That(calls[calls.Count - 1], Is.EqualTo(size));
             }
             finally { File.Delete(path); }
+        }
+
+        /// <summary>A text reader that fails with an IOException after <see cref="FailAfter"/> characters, noting reads after it was closed.</summary>
+        sealed class FailingReader : StringReader
+        {
+            public int FailAfter = int.MaxValue, Given, ReadsAfterClose;
+            public bool Closed;
+            public FailingReader(string s) : base(s) { }
+
+            public override int Read(char[] buffer, int index, int count)
+            {
+                if (Closed) ReadsAfterClose++;
+                if (Given >= FailAfter) throw new IOException("the disk went away");
+                int n = base.Read(buffer, index, Math.Min(count, Math.Max(1, FailAfter - Given)));
+                Given += n;
+                return n;
+            }
+
+            protected override void Dispose(bool disposing)
+            {
+                Closed = true;
+                base.Dispose(disposing);
+            }
+        }
+
+        [Test]
+        public void AFailingTextReaderFailsTheReadAndIsClosedEitherWay([Values(0L, long.MaxValue)] long threshold)
+        {
+            string text = Grid(40);
+            ParticleConfigReader.BackgroundTokenizerBytes = threshold;
+            foreach (int failAfter in new[] { 0, 1, 5000, text.Length / 2, text.Length - 1 })
+            {
+                var reader = new FailingReader(text) { FailAfter = failAfter };
+                var e = Assert.Throws<IOException>(() => ParticleConfigReader.Read(reader, "f.json", text.Length));
+                Assert.That(e.Message, Is.EqualTo("the disk went away"));
+                Assert.That(reader.Closed, Is.True, $"closed (fail after {failAfter})");
+                Assert.That(reader.ReadsAfterClose, Is.EqualTo(0), "the tokenizer stopped before the text was closed");
+            }
         }
 
         [Test]

@@ -41,13 +41,31 @@ namespace OpenPbd.Editor.Tests.IO
                 int steps = random.Next(1, 60);
                 for (int step = 0; step < steps; step++)
                 {
-                    int op = random.Next(20);
+                    int op = random.Next(24);
                     if (op == 0 && model.Count > 0)
                     {
                         int i = random.Next(model.Count);
                         string value = random.Next(2) == 0 ? prefix + i : NextId(random, prefix, i);
                         list[i] = value;
                         model[i] = value;
+                    }
+                    else if (op == 2)
+                    {
+                        int i = random.Next(model.Count + 1);
+                        string value = random.Next(2) == 0 ? prefix + model.Count : NextId(random, prefix, i);
+                        list.Insert(i, value);
+                        model.Insert(i, value);
+                    }
+                    else if (op == 3 && model.Count > 0)
+                    {
+                        int i = random.Next(2) == 0 ? model.Count - 1 : random.Next(model.Count);
+                        list.RemoveAt(i);
+                        model.RemoveAt(i);
+                    }
+                    else if (op == 4)
+                    {
+                        string value = random.Next(2) == 0 ? prefix + random.Next(model.Count + 2) : "x";
+                        Assert.That(list.Remove(value), Is.EqualTo(model.Remove(value)));
                     }
                     else if (op == 1 && random.Next(10) == 0)
                     {
@@ -63,6 +81,9 @@ namespace OpenPbd.Editor.Tests.IO
                     string where = $"seed {seed}, step {step}";
                     Assert.That(list.Count, Is.EqualTo(model.Count), where);
                     Assert.That(list.ToArray(), Is.EqualTo(model.ToArray()), where);
+                    var copy = new string[model.Count + 1];
+                    list.CopyTo(copy, 1);
+                    Assert.That(copy.Skip(1).ToArray(), Is.EqualTo(model.ToArray()), where);
                     for (int i = 0; i < model.Count; i++) Assert.That(list[i], Is.EqualTo(model[i]), where);
                     foreach (var probe in model.Concat(new[] { prefix + model.Count, prefix + "01", null, "", "x" }))
                     {
@@ -82,13 +103,27 @@ namespace OpenPbd.Editor.Tests.IO
             Assert.That(list.IsNumbered, Is.True);
             list[500] = "n500";
             Assert.That(list.IsNumbered, Is.True, "setting an id to what it is");
-            Assert.That(list.IsNext("n1000"), Is.True);
-            Assert.That(list.IsNext("n1001"), Is.False);
+            list.Add("n1000");
+            Assert.That(list.IsNumbered, Is.True, "the next id");
+            list.RemoveAt(1000);
+            Assert.That(list.IsNumbered, Is.True, "the last id removed");
             list.Add("n999");
             Assert.That(list.IsNumbered, Is.False, "a duplicate");
             Assert.That(list[999], Is.EqualTo("n999"));
             Assert.That(list[1000], Is.EqualTo("n999"));
             Assert.That(list.IndexOf("n999"), Is.EqualTo(999), "the first of the two");
+        }
+
+        [Test]
+        public void ChangingTheListWhileEnumeratingItThrowsAsAListDoes()
+        {
+            foreach (var change in new System.Action<ParticleIdList>[] { l => l.Add("p3"), l => l.Add("x"), l => l.Clear(), l => l[0] = "p0", l => l.RemoveAt(2), l => l.Insert(0, "y") })
+            {
+                var list = new ParticleIdList { "p0", "p1", "p2" };
+                Assert.Throws<InvalidOperationException>(() => { foreach (var id in list) change(list); });
+                var strings = new ParticleIdList { "a", "b", "c" };
+                Assert.Throws<InvalidOperationException>(() => { foreach (var id in strings) change(strings); });
+            }
         }
 
         [Test]
