@@ -1,4 +1,5 @@
 using System;
+using System.Runtime.CompilerServices;
 using Unity.Collections;
 using Unity.Mathematics;
 
@@ -130,10 +131,27 @@ namespace OpenPbd.Solver
             for (int i = 0; i < positions.Length; i++)
             {
                 float r = math.max(radii[i], defaultRadius);
-                lo = math.min(lo, positions[i] - r);
-                hi = math.max(hi, positions[i] + r);
+                float3 p = positions[i];
+                Grow(ref lo, ref hi, p - r, p + r);
             }
             return new WorldBounds { Min = origin + (double3)lo, Max = origin + (double3)hi };
+        }
+
+        /// <summary>
+        /// lo = math.min(lo, a) and hi = math.max(hi, b), component by component, with the same results for lo and hi that
+        /// are not NaN (they start infinite): a NaN in a or b is skipped, and on a tie the new value is kept, as math.min and
+        /// math.max keep it. Written as compare-and-assign, which
+        /// the main thread's JIT (Mono in Unity, RyuJIT in the harness) runs about twice as fast as math.min's NaN test.
+        /// </summary>
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
+        public static void Grow(ref float3 lo, ref float3 hi, float3 a, float3 b)
+        {
+            if (a.x <= lo.x) lo.x = a.x;
+            if (a.y <= lo.y) lo.y = a.y;
+            if (a.z <= lo.z) lo.z = a.z;
+            if (b.x >= hi.x) hi.x = b.x;
+            if (b.y >= hi.y) hi.y = b.y;
+            if (b.z >= hi.z) hi.z = b.z;
         }
 
         /// <summary>Whether two boxes come within <paramref name="margin"/> (m) of each other.</summary>

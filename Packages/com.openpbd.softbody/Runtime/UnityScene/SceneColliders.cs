@@ -112,8 +112,7 @@ namespace OpenPbd.UnityScene
             {
                 float3 x = system.Positions[i], end = x + system.Velocities[i] * frameDt;
                 float r = math.max(system.Radii[i], m_Settings.DefaultRadius);
-                lo = math.min(lo, math.min(x, end) - r);
-                hi = math.max(hi, math.max(x, end) + r);
+                SleepPolicy.Grow(ref lo, ref hi, math.min(x, end) - r, math.max(x, end) + r);
             }
             m_BoxLo = lo;
             m_BoxHi = hi;
