@@ -243,8 +243,8 @@ namespace OpenPbd.Solver
         /// <summary>
         /// The pairs (a &lt; b, in order) whose bounds may meet within any pair's margin: members sorted by their bounds' low
         /// x, each swept against those starting before its high x plus the largest margin it can have with any other, and
-        /// kept when their y and z ranges meet within it too. O(n log n + pairs) for bodies spread over the scene, where
-        /// testing every pair is O(n^2); bodies that share an x range but lie apart in y or z give no candidate.
+        /// kept when their y and z ranges meet within it too. O(n log n + pairs sharing an x range) for bodies spread over
+        /// the scene, where testing every pair is O(n^2); those that lie apart in y or z give no candidate.
         /// </summary>
         void SweepAndPrune(IReadOnlyList<WorldMember> members)
         {

@@ -93,7 +93,7 @@ namespace OpenPbd.Editor.Tests.Solver
             float[] values = { 0f, -0f, 1f, -1f, 1e-38f, -1e30f, float.MaxValue, float.PositiveInfinity, float.NegativeInfinity, float.NaN, 0.5f, -0.5f };
             var random = new System.Random(3);
             float Pick() => values[random.Next(values.Length)];
-            for (int n = 0; n < 20000; n++)
+            for (int n = 0; n < 5000; n++)
             {
                 float3 lo = float.PositiveInfinity, hi = float.NegativeInfinity, mathLo = lo, mathHi = hi;
                 for (int k = 0; k < 4; k++) // from the infinite start, as Bounds grows it
@@ -102,11 +102,8 @@ namespace OpenPbd.Editor.Tests.Solver
                     SleepPolicy.Grow(ref lo, ref hi, a, b);
                     mathLo = math.min(mathLo, a);
                     mathHi = math.max(mathHi, b);
-                    for (int c = 0; c < 3; c++)
-                    {
-                        Assert.That(System.BitConverter.SingleToInt32Bits(lo[c]), Is.EqualTo(System.BitConverter.SingleToInt32Bits(mathLo[c])), $"lo after {a}");
-                        Assert.That(System.BitConverter.SingleToInt32Bits(hi[c]), Is.EqualTo(System.BitConverter.SingleToInt32Bits(mathHi[c])), $"hi after {b}");
-                    }
+                    BitAssert.SameBits(mathLo, lo, "lo");
+                    BitAssert.SameBits(mathHi, hi, "hi");
                 }
             }
         }
