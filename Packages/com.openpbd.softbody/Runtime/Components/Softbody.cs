@@ -42,7 +42,7 @@ namespace OpenPbd.Components
         ParticleConfig m_Config; // the graph as read, for applying changed settings to the live body
         SoftbodySource m_BuiltSource, m_AttemptedSource;
         SoftbodySettings m_BuiltSettings;
-        bool m_Attempted, m_WarnedSettings;
+        bool m_Attempted, m_WarnedSettings, m_WarnedSpeed;
         readonly List<string> m_Messages = new List<string>();
         readonly List<bool> m_MessageIsError = new List<bool>();
         readonly System.Diagnostics.Stopwatch m_StepTimer = new System.Diagnostics.Stopwatch();
@@ -219,8 +219,20 @@ namespace OpenPbd.Components
             LastStepMilliseconds = milliseconds;
             UpdateBounds();
             m_MaxSpeed = SleepPolicy.MaxSpeed(Velocities);
+            if (!m_WarnedSpeed && m_MaxSpeed >= 0.999f * settings.maxSpeed) WarnAtSpeedLimit();
             SetSleep(SleepPolicy.AfterStep(m_Sleep, settings.ToSleepSettings(), m_MaxSpeed, step.SimulatedDt));
             if (m_Sleep.Asleep) FallAsleep();
+        }
+
+        /// <summary>
+        /// Said once per body: a particle reached the speed clamp, where a diverging body ends up (one iteration cannot hold
+        /// a large stiff graph: see the manual's performance page) and a legitimately fast one is slowed.
+        /// </summary>
+        void WarnAtSpeedLimit()
+        {
+            m_WarnedSpeed = true;
+            Debug.LogWarning(FormattableString.Invariant(
+                $"Softbody '{name}': particles reached maxSpeed ({settings.maxSpeed:G4} m/s), where every step clamps them. If the body is not meant to move that fast, it is diverging: raise iterations or substeps, or use the Colored solver mode; otherwise raise maxSpeed."), this);
         }
 
         #region Sleeping

@@ -45,6 +45,27 @@ namespace OpenPbd.Tests.Components
             for (int i = 0; i < body.ParticleCount; i++) Assert.That(body.GetVelocity(i).magnitude, Is.LessThan(0.05f), $"particle {i} at rest");
         }
 
+        [UnityTest]
+        public IEnumerator ABodyReachingTheSpeedLimitIsWarnedOnceAndASlowerOneNot()
+        {
+            var capped = Settings();
+            capped.maxSpeed = 1f; // free fall reaches it after 1 / 9.81 = 0.10 s
+            m_Scene.Cube(new Vector3(0f, 10f, 0f), 1f, 0.25f, 1e-7f, capped);
+            m_Scene.Cube(new Vector3(5f, 10f, 0f), 1f, 0.25f, 1e-7f, Settings()); // 500 m/s: 0.4 s of fall gives 3.9 m/s
+            var warnings = new List<string>();
+            Application.LogCallback log = (message, stack, type) => { if (type == LogType.Warning && message.Contains("maxSpeed")) warnings.Add(message); };
+            Application.logMessageReceived += log;
+            try
+            {
+                yield return SoftbodyScene.FixedSteps(4); // 0.08 s: below the limit
+                Assert.That(warnings, Is.Empty);
+                yield return SoftbodyScene.FixedSteps(16); // 0.4 s
+            }
+            finally { Application.logMessageReceived -= log; }
+            Assert.That(warnings.Count, Is.EqualTo(1), string.Join("\n", warnings));
+            StringAssert.Contains("particles reached maxSpeed (1 m/s)", warnings[0]);
+        }
+
         /// <summary>A 5 x 5 cloth of 0.25 m cells, its two far corners fixed (the clothesline sample's material), in JSON.</summary>
         static string Clothesline()
         {
