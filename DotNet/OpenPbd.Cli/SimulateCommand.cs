@@ -64,6 +64,7 @@ namespace OpenPbd.Cli
             var frameMs = new double[frames];
             long projections = 0;
             float maxStrain = start.MaxStrain;
+            int clampedFrame = -1; // the first frame whose particles reached maxSpeed, where a diverging body ends
             var progress = new Progress();
             var clock = new Stopwatch();
             for (int f = 0; f < frames; f++)
@@ -76,6 +77,7 @@ namespace OpenPbd.Cli
                 // Every frame counts for the summary's max strain, whichever frames the report holds.
                 var e = Energy.Measure(sim.System, settings.Gravity, sim.PreviousSubstep);
                 maxStrain = Math.Max(maxStrain, e.MaxStrain);
+                if (clampedFrame < 0 && SleepPolicy.MaxSpeed(sim.System.Velocities.AsReadOnly()) >= 0.999f * settings.MaxSpeed) clampedFrame = f + 1;
                 if (report != null && (f + 1) % every == 0) report.Frame(sim, config.ParticleIds, e);
                 film?.Capture(f + 1, sim.Time, sim.System);
                 gif?.Capture(f + 1, sim.Time, sim.System);
@@ -94,6 +96,8 @@ namespace OpenPbd.Cli
             Console.WriteLine($"max strain  {maxStrain:G4}");
             Console.WriteLine($"energy      start {start.Total:G6} J, end {end.Total:G6} J, drift {drift:G4} J" +
                               (Math.Abs(start.Total) > 0 ? $" ({drift / Math.Abs(start.Total):P3})" : " (no relative drift: the start energy is 0)"));
+            if (clampedFrame > 0)
+                Console.Error.WriteLine(FormattableString.Invariant($"warning: particles reached maxSpeed ({settings.MaxSpeed:G4} m/s) at frame {clampedFrame}, where every substep clamps them: if the body is not meant to move that fast, it is diverging (raise --iterations or --substeps, or use --mode colored); otherwise raise the solver's maxSpeed"));
             if (report != null) Console.WriteLine($"report      {o.String("report")}");
             if (film != null) Console.WriteLine($"png         {o.String("png")} ({film.PanelCount} frames, {film.Save().width} px wide)");
             if (gif != null) Console.WriteLine($"gif         {o.String("gif")} ({gif.SaveGif(settings.Dt * gif.Interval)} pictures, one every {gif.Interval} frames)");
