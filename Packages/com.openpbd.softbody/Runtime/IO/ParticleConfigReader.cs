@@ -70,7 +70,9 @@ namespace OpenPbd.IO
         /// <summary>
         /// Reads from <paramref name="text"/> (a stream's reader, say), which is closed afterwards. <paramref name="size"/> is
         /// its length in bytes or characters when known (0 otherwise): it decides whether a second thread tokenizes
-        /// (<see cref="BackgroundTokenizerBytes"/>), in which case <paramref name="text"/> is read on that thread.
+        /// (<see cref="BackgroundTokenizerBytes"/>), in which case <paramref name="text"/> is read on that thread. Bad
+        /// content gives messages, as everywhere here; an exception the reader itself throws (an IOException) reaches the
+        /// caller, on the calling thread, after the reader was closed.
         /// </summary>
         public static ConfigReadResult Read(TextReader text, string source, long size)
         {
