@@ -121,7 +121,8 @@ public class SimulateCommandTests
     [Test]
     public void ParticlesReachingMaxSpeedAreWarnedWithTheFrameAndASlowRunIsNot()
     {
-        // A free particle with maxSpeed 1 m/s: free fall reaches it after 1 / 9.81 = 0.102 s, in frame 7 of 1/60 s.
+        // A free particle with maxSpeed 1 m/s: Verlet's staggered speed after n substeps of h = 1/600 s is g h (n - 1/2),
+        // which passes 1 m/s at substep 62 (t = 0.103 s), in frame 7 of 1/60 s.
         var capped = Path.Combine(Path.GetTempPath(), $"openpbd-capped-{Guid.NewGuid():N}.json");
         File.WriteAllText(capped, "{ \"format\": \"openpbd-softbody\", \"version\": 1, \"solver\": { \"maxSpeed\": 1 }, " +
                                   "\"particles\": [ { \"id\": \"a\", \"position\": [0, 10, 0] } ] }");
@@ -132,7 +133,7 @@ public class SimulateCommandTests
             StringAssert.Contains("warning: particles reached maxSpeed (1 m/s) at frame 7,", errors);
             var (slowCode, _, slowErrors) = Cli.Run("simulate", capped, "--frames", "6");
             Assert.That(slowCode, Is.EqualTo(0));
-            Assert.That(slowErrors, Does.Not.Contain("maxSpeed"), "0.1 s of fall: 0.98 m/s");
+            Assert.That(slowErrors, Does.Not.Contain("maxSpeed"), "60 substeps of fall: 0.973 m/s");
         }
         finally { File.Delete(capped); }
     }

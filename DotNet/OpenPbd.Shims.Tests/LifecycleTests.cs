@@ -20,6 +20,20 @@ namespace OpenPbd.Shims.Tests
         }
 
         [Test]
+        public void AComponentsNameIsItsGameObjectsBothWays()
+        {
+            var go = Make("a");
+            var r = go.AddComponent<Recorder>();
+            var t = go.transform;
+            go.name = "b";
+            Assert.That(r.name, Is.EqualTo("b"), "the GameObject renamed");
+            Assert.That(t.name, Is.EqualTo("b"));
+            r.name = "c";
+            Assert.That(go.name, Is.EqualTo("c"), "a component renamed renames its GameObject");
+            Assert.That(t.name, Is.EqualTo("c"), "and every component on it");
+        }
+
+        [Test]
         public void StartRunsOnceBeforeTheFirstUpdate()
         {
             var r = Make("a").AddComponent<Recorder>();

@@ -161,7 +161,6 @@ namespace UnityEngine
         T AddComponentInternal<T>(T component) where T : Component
         {
             component.m_GameObject = this;
-            component.name = name;
             m_Components.Add(component);
             return component;
         }

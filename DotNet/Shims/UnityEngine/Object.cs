@@ -14,7 +14,21 @@ namespace UnityEngine
         internal bool m_Destroyed;
         internal bool m_DestroyQueued;
 
-        public string name { get; set; } = string.Empty;
+        string m_Name = string.Empty;
+
+        /// <summary>
+        /// The object's name. As in Unity ("Object.name": "Components share the same name with the game object and all
+        /// attached components"; the property calls native GetName/SetName in UnityEngineObject.bindings.cs), a component's
+        /// name is its GameObject's: reading it reads the GameObject's, setting it renames the GameObject.
+        /// </summary>
+        public string name
+        {
+            get => NameOf();
+            set => Rename(value);
+        }
+
+        internal virtual string NameOf() => m_Name;
+        internal virtual void Rename(string value) => m_Name = value ?? string.Empty;
 
         internal const string DestroyInEditMode = "Destroy may not be called from edit mode! Use DestroyImmediate instead.\nDestroying an object in edit mode destroys it permanently.";
 
@@ -83,6 +97,13 @@ namespace UnityEngine
     {
         internal GameObject m_GameObject;
         public GameObject gameObject => m_GameObject;
+
+        internal override string NameOf() => m_GameObject != null ? m_GameObject.name : base.NameOf();
+        internal override void Rename(string value)
+        {
+            if (m_GameObject != null) m_GameObject.name = value;
+            else base.Rename(value);
+        }
         public Transform transform => m_GameObject.transform;
         public T GetComponent<T>() where T : Component => m_GameObject.GetComponent<T>();
         public T[] GetComponents<T>() where T : Component => m_GameObject.GetComponents<T>();

@@ -43,6 +43,7 @@ namespace OpenPbd.Components
         SoftbodySource m_BuiltSource, m_AttemptedSource;
         SoftbodySettings m_BuiltSettings;
         bool m_Attempted, m_WarnedSettings, m_WarnedSpeed;
+        SoftbodySettings m_SpeedWarning; // the settings the speed-limit warning was given under
         readonly List<string> m_Messages = new List<string>();
         readonly List<bool> m_MessageIsError = new List<bool>();
         readonly System.Diagnostics.Stopwatch m_StepTimer = new System.Diagnostics.Stopwatch();
@@ -219,20 +220,23 @@ namespace OpenPbd.Components
             LastStepMilliseconds = milliseconds;
             UpdateBounds();
             m_MaxSpeed = SleepPolicy.MaxSpeed(Velocities);
-            if (!m_WarnedSpeed && m_MaxSpeed >= 0.999f * settings.maxSpeed) WarnAtSpeedLimit();
+            if (m_MaxSpeed >= 0.999f * settings.maxSpeed && !(m_WarnedSpeed && SoftbodySettings.Same(settings, m_SpeedWarning))) WarnAtSpeedLimit();
             SetSleep(SleepPolicy.AfterStep(m_Sleep, settings.ToSleepSettings(), m_MaxSpeed, step.SimulatedDt));
             if (m_Sleep.Asleep) FallAsleep();
         }
 
         /// <summary>
-        /// Said once per body: a particle reached the speed clamp, where a diverging body ends up (one iteration cannot hold
-        /// a large stiff graph: see the manual's performance page) and a legitimately fast one is slowed.
+        /// A particle reached the speed clamp at the end of a step, where a diverging body ends up (one iteration cannot
+        /// hold a large stiff graph: see the manual's performance page) and a legitimately fast one is slowed. Said once per
+        /// body and settings: again after a rebuild or once any setting changed (the advice followed, say).
         /// </summary>
         void WarnAtSpeedLimit()
         {
             m_WarnedSpeed = true;
+            m_SpeedWarning = settings;
+            string substeps = DetailSubsteps < settings.substeps ? $" (level of detail: {DetailSubsteps} substeps)" : "";
             Debug.LogWarning(FormattableString.Invariant(
-                $"Softbody '{name}': particles reached maxSpeed ({settings.maxSpeed:G4} m/s), where every step clamps them. If the body is not meant to move that fast, it is diverging: raise iterations or substeps, or use the Colored solver mode; otherwise raise maxSpeed."), this);
+                $"Softbody '{name}': particles reached maxSpeed ({settings.maxSpeed:G4} m/s), where every substep clamps them{substeps}. If the body is not meant to move that fast, it is diverging: raise iterations or substeps, or use the Colored solver mode; otherwise raise maxSpeed."), this);
         }
 
         #region Sleeping
@@ -434,6 +438,7 @@ namespace OpenPbd.Components
         {
             if (IsBuilt) return;
             m_Attempted = true;
+            m_WarnedSpeed = false; // a new body: its speed limit is said again
             m_AttemptedSource = source;
             m_Messages.Clear();
             m_MessageIsError.Clear();

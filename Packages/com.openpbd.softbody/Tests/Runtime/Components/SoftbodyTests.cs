@@ -50,7 +50,8 @@ namespace OpenPbd.Tests.Components
         {
             var capped = Settings();
             capped.maxSpeed = 1f; // free fall reaches it after 1 / 9.81 = 0.10 s
-            m_Scene.Cube(new Vector3(0f, 10f, 0f), 1f, 0.25f, 1e-7f, capped);
+            var body = m_Scene.Cube(new Vector3(0f, 10f, 0f), 1f, 0.25f, 1e-7f, capped);
+            body.gameObject.name = "capped";
             m_Scene.Cube(new Vector3(5f, 10f, 0f), 1f, 0.25f, 1e-7f, Settings()); // 500 m/s: 0.4 s of fall gives 3.9 m/s
             var warnings = new List<string>();
             Application.LogCallback log = (message, stack, type) => { if (type == LogType.Warning && message.Contains("maxSpeed")) warnings.Add(message); };
@@ -60,10 +61,16 @@ namespace OpenPbd.Tests.Components
                 yield return SoftbodyScene.FixedSteps(4); // 0.08 s: below the limit
                 Assert.That(warnings, Is.Empty);
                 yield return SoftbodyScene.FixedSteps(16); // 0.4 s
+                Assert.That(warnings.Count, Is.EqualTo(1), string.Join("\n", warnings));
+                StringAssert.Contains("Softbody 'capped': particles reached maxSpeed (1 m/s)", warnings[0]);
+                var raised = body.settings;
+                raised.maxSpeed = 2f; // the advice followed: a new limit, said again when reached (0.2 s later)
+                body.settings = raised;
+                yield return SoftbodyScene.FixedSteps(20);
             }
             finally { Application.logMessageReceived -= log; }
-            Assert.That(warnings.Count, Is.EqualTo(1), string.Join("\n", warnings));
-            StringAssert.Contains("particles reached maxSpeed (1 m/s)", warnings[0]);
+            Assert.That(warnings.Count, Is.EqualTo(2), string.Join("\n", warnings));
+            StringAssert.Contains("Softbody 'capped': particles reached maxSpeed (2 m/s)", warnings[1]);
         }
 
         /// <summary>A 5 x 5 cloth of 0.25 m cells, its two far corners fixed (the clothesline sample's material), in JSON.</summary>
