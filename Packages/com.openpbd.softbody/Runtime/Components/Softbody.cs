@@ -42,8 +42,8 @@ namespace OpenPbd.Components
         ParticleConfig m_Config; // the graph as read, for applying changed settings to the live body
         SoftbodySource m_BuiltSource, m_AttemptedSource;
         SoftbodySettings m_BuiltSettings;
-        bool m_Attempted, m_WarnedSettings, m_WarnedSpeed;
-        SoftbodySettings m_SpeedWarning; // the settings the speed-limit warning was given under
+        bool m_Attempted, m_WarnedSettings;
+        SoftbodySettings? m_SpeedWarning; // the settings the speed-limit warning was given under, null until given
         readonly List<string> m_Messages = new List<string>();
         readonly List<bool> m_MessageIsError = new List<bool>();
         readonly System.Diagnostics.Stopwatch m_StepTimer = new System.Diagnostics.Stopwatch();
@@ -220,7 +220,7 @@ namespace OpenPbd.Components
             LastStepMilliseconds = milliseconds;
             UpdateBounds();
             m_MaxSpeed = SleepPolicy.MaxSpeed(Velocities);
-            if (m_MaxSpeed >= 0.999f * settings.maxSpeed && !(m_WarnedSpeed && SoftbodySettings.Same(settings, m_SpeedWarning))) WarnAtSpeedLimit();
+            if (VerletIntegration.AtSpeedLimit(m_MaxSpeed, settings.maxSpeed) && !(m_SpeedWarning is SoftbodySettings warned && SoftbodySettings.Same(settings, warned))) WarnAtSpeedLimit();
             SetSleep(SleepPolicy.AfterStep(m_Sleep, settings.ToSleepSettings(), m_MaxSpeed, step.SimulatedDt));
             if (m_Sleep.Asleep) FallAsleep();
         }
@@ -232,7 +232,6 @@ namespace OpenPbd.Components
         /// </summary>
         void WarnAtSpeedLimit()
         {
-            m_WarnedSpeed = true;
             m_SpeedWarning = settings;
             string substeps = DetailSubsteps < settings.substeps ? $" (level of detail: {DetailSubsteps} substeps)" : "";
             Debug.LogWarning(FormattableString.Invariant(
@@ -438,7 +437,7 @@ namespace OpenPbd.Components
         {
             if (IsBuilt) return;
             m_Attempted = true;
-            m_WarnedSpeed = false; // a new body: its speed limit is said again
+            m_SpeedWarning = null; // a new body: its speed limit is said again
             m_AttemptedSource = source;
             m_Messages.Clear();
             m_MessageIsError.Clear();

@@ -29,6 +29,12 @@ namespace OpenPbd.Dynamics
             return displacement;
         }
 
+        /// <summary>
+        /// Whether a body whose fastest particle moves at <paramref name="fastest"/> (m/s) after a step has reached the clamp
+        /// of <see cref="Predict"/> (within float rounding of maxSpeed h / h): where a diverging body ends up.
+        /// </summary>
+        public static bool AtSpeedLimit(float fastest, float maxSpeed) => fastest >= 0.999f * maxSpeed;
+
         /// <summary>Ends a substep: v = dx / h, x += dx.</summary>
         [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public static void Commit(ref float3 position, ref float3 velocity, float3 displacement, float h)

@@ -269,16 +269,12 @@ namespace OpenPbd.Solver
                 for (int j = i + 1; j < n && m_LowX[j] <= end; j++)
                 {
                     int b = m_Order[j];
-                    if (!Meet(m_Bounds[a].Min.y, m_Bounds[a].Max.y, m_Bounds[b].Min.y, m_Bounds[b].Max.y, slack) ||
-                        !Meet(m_Bounds[a].Min.z, m_Bounds[a].Max.z, m_Bounds[b].Min.z, m_Bounds[b].Max.z, slack)) continue;
+                    if (!SleepPolicy.Near(m_Bounds[a], m_Bounds[b], slack)) continue; // the exact test's, with slack >= its margin
                     m_Candidates.Add(new int2(math.min(a, b), math.max(a, b)));
                 }
             }
             m_Candidates.Sort(s_PairOrder); // the order testing every pair gave: contacts are projected in it
         }
-
-        /// <summary>Whether the ranges [lo1, hi1] and [lo2, hi2] come within <paramref name="slack"/> of each other.</summary>
-        static bool Meet(double lo1, double hi1, double lo2, double hi2, double slack) => lo2 <= hi1 + slack && lo1 <= hi2 + slack;
 
         sealed class PairOrder : IComparer<int2>
         {
