@@ -80,7 +80,11 @@ namespace OpenPbd.Solver
         public void Execute()
         {
             for (int slot = Start; slot < End; slot++)
-                StickProjection.Project(slot, Positions, Displacements, InverseMasses, Sticks, Lambdas, Context);
+            {
+                // The other models out of line: the loop then holds only the XPBD kernel's values in registers.
+                if (Sticks[slot].Model == StickModel.Xpbd) StickProjection.ProjectXpbd(slot, Positions, Displacements, InverseMasses, Sticks, Lambdas, Context);
+                else StickLaneProjection.ProjectScalar(slot, slot + 1, Positions, Displacements, InverseMasses, Sticks, Lambdas, Context);
+            }
         }
 
         public void Execute(int i) =>
@@ -88,8 +92,9 @@ namespace OpenPbd.Solver
     }
 
     /// <summary>
-    /// One colour batch [Start, End) in lanes of four (forwards to <see cref="StickLaneProjection.ProjectGroup"/>): an
-    /// IJobParallelFor over the batch's ceil((End - Start) / 4) groups; index i projects slots Start + 4i to Start + 4i + 3.
+    /// One colour batch [Start, End) in lanes of four: an IJobParallelFor over the batch's runs of
+    /// <see cref="StickSolver.SticksPerJobIndex"/> sticks; index i projects slots Start + 512 i to Start + 512 i + 511 with
+    /// <see cref="StickLaneProjection.ProjectBatch"/> (one compiled group loop per index, not a call per group).
     /// </summary>
     [BurstCompile(FloatMode = FloatMode.Deterministic)]
     public struct ProjectStickLanesJob : IJobParallelFor
@@ -116,13 +121,13 @@ namespace OpenPbd.Solver
             End = end,
         };
 
-        /// <summary>Lane groups in [start, end).</summary>
-        public static int Groups(int start, int end) => (end - start + StickLaneProjection.Lanes - 1) / StickLaneProjection.Lanes;
+        /// <summary>Job indices for [start, end): runs of <see cref="StickSolver.SticksPerJobIndex"/> sticks, the last one shorter.</summary>
+        public static int Indices(int start, int end) => (end - start + StickSolver.SticksPerJobIndex - 1) / StickSolver.SticksPerJobIndex;
 
-        public void Execute(int group)
+        public void Execute(int index)
         {
-            int first = Start + group * StickLaneProjection.Lanes;
-            StickLaneProjection.ProjectGroup(first, math.min(StickLaneProjection.Lanes, End - first), Positions, Displacements, InverseMasses, Sticks, Lambdas, Context);
+            int first = Start + index * StickSolver.SticksPerJobIndex;
+            StickLaneProjection.ProjectBatch(first, math.min(End, first + StickSolver.SticksPerJobIndex), Positions, Displacements, InverseMasses, Sticks, Lambdas, Context);
         }
     }
 

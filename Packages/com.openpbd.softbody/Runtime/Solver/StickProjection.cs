@@ -21,15 +21,7 @@ namespace OpenPbd.Solver
             // Each model's branch loads what it needs: values loaded before the branch would be live across three paths,
             // and the JIT keeps such values in memory (a store and reload on the Gauss-Seidel chain of every stick).
             Stick s = sticks[slot];
-            if (s.Model == StickModel.Xpbd)
-            {
-                float3 dxa = displacements[s.A], dxb = displacements[s.B];
-                float wa = inverseMasses[s.A], wb = inverseMasses[s.B];
-                float lambda = lambdas[slot];
-                StickCorrection c = DistanceConstraint.SolveXpbd(dxa, dxb, positions[s.A] - positions[s.B], wa, wb, s.RestLength, s.Compliance, s.Damping, s.Kind, context.InvH, lambda);
-                lambdas[slot] = lambda + c.DeltaLambda;
-                Apply(s, c, dxa, dxb, wa, wb, displacements);
-            }
+            if (s.Model == StickModel.Xpbd) ProjectXpbd(slot, positions, displacements, inverseMasses, sticks, lambdas, context);
             else if (s.Model == StickModel.Damper)
             {
                 float3 dxa = displacements[s.A], dxb = displacements[s.B];
@@ -48,6 +40,20 @@ namespace OpenPbd.Solver
                 lambdas[slot] += c.DeltaLambda; // the same multiplier XPBD keeps: the force is lambda / h^2 (limits need it)
                 Apply(s, c, dxa, dxb, wa, wb, displacements);
             }
+        }
+
+        /// <summary><see cref="Project"/> for a stick known to be <see cref="StickModel.Xpbd"/>.</summary>
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
+        public static void ProjectXpbd(int slot, NativeArray<float3> positions, NativeArray<float3> displacements,
+            NativeArray<float> inverseMasses, NativeArray<Stick> sticks, NativeArray<float> lambdas, in SubstepContext context)
+        {
+            Stick s = sticks[slot];
+            float3 dxa = displacements[s.A], dxb = displacements[s.B];
+            float wa = inverseMasses[s.A], wb = inverseMasses[s.B];
+            float lambda = lambdas[slot];
+            StickCorrection c = DistanceConstraint.SolveXpbd(dxa, dxb, positions[s.A] - positions[s.B], wa, wb, s.RestLength, s.Compliance, s.Damping, s.Kind, context.InvH, lambda);
+            lambdas[slot] = lambda + c.DeltaLambda;
+            Apply(s, c, dxa, dxb, wa, wb, displacements);
         }
 
         [MethodImpl(MethodImplOptions.AggressiveInlining)]

@@ -25,8 +25,8 @@ namespace OpenPbd.Solver
     /// </summary>
     public sealed class StickSolver : IConstraintSolver
     {
-        /// <summary>Sticks per work item of a parallel batch (a multiple of the four lanes).</summary>
-        public const int InnerLoopBatchCount = 512;
+        /// <summary>Sticks per index of a colour batch's parallel job (a multiple of the four lanes).</summary>
+        public const int SticksPerJobIndex = 512;
 
         /// <summary>
         /// Below this many sticks <see cref="StickScheduling.Auto"/> runs a sweep as one job: scheduling a job per colour
@@ -68,8 +68,7 @@ namespace OpenPbd.Solver
             for (int b = 0; b < parallelBatches; b++)
             {
                 int start = system.BatchStart(b), end = system.BatchStart(b + 1);
-                handle = IJobParallelForExtensions.Schedule(ProjectStickLanesJob.Over(system, context, start, end), ProjectStickLanesJob.Groups(start, end),
-                    InnerLoopBatchCount / StickLaneProjection.Lanes, handle);
+                handle = IJobParallelForExtensions.Schedule(ProjectStickLanesJob.Over(system, context, start, end), ProjectStickLanesJob.Indices(start, end), 1, handle);
             }
             if (system.LastBatchIsSequential)
                 handle = IJobExtensions.Schedule(ProjectSticksJob.Over(system, context, system.BatchStart(system.BatchCount - 1), system.StickCount), handle);

@@ -222,9 +222,13 @@ namespace OpenPbd.Editor.Tests.Solver
             {
                 var s = Bodies.Settings(1f / 60f, 4, 2, new float3(0f, -9.81f, 0f));
                 s.Mode = SolverMode.Colored;
-                using var sim = new SoftbodySimulation(Bodies.Cloth(30, 0.02f, 1e-6f), s);
+                using var sim = new SoftbodySimulation(Bodies.Cloth(48, 0.02f, 1e-6f), s);
                 sim.GetConstraintSolver<StickSolver>().Scheduling = scheduling;
                 for (int f = 0; f < 20; f++) sim.Step();
+                int split = 0;
+                for (int b = 0; b < sim.System.BatchCount; b++)
+                    if (sim.System.BatchStart(b + 1) - sim.System.BatchStart(b) > 2 * StickSolver.SticksPerJobIndex) split++;
+                Assert.That(split, Is.GreaterThan(0), "a colour batch spans several job indices");
                 return sim.System.Positions.ToArray();
             }
             finally { JobsUtility.JobWorkerCount = saved; }
