@@ -11,7 +11,7 @@ namespace OpenPbd.Cli
     /// <summary>
     /// openpbd bench: ns per stick projection on the C reference's problems, sequential (natural order, scalar kernel) and
     /// in colour batches (the lane kernel) on one thread and on all threads, with the scalar kernel on the same batches as
-    /// reference; collision frames; skinning (<see cref="SkinBench"/>). Quick medians; DotNet/OpenPbd.Benchmarks measures the
+    /// reference and the C reference's own loop compiled by the JIT (<see cref="ReferenceLoop"/>); collision frames; skinning (<see cref="SkinBench"/>). Quick medians; DotNet/OpenPbd.Benchmarks measures the
     /// same with BenchmarkDotNet. <c>--part scaling [--plot file.png]</c> measures cloths from 1k to 1M sticks and plots ns per
     /// stick against size; <c>--part crossover</c> measures one job per sweep against a job per batch by size; <c>--part world</c>
     /// measures many bodies stepped together, alone, and mostly asleep (<see cref="WorldBench"/>); <c>--part locality</c> the same
@@ -31,7 +31,7 @@ namespace OpenPbd.Cli
             if (part == "crossover") { Crossover(seconds); return 0; }
             if (part == "world") { WorldBench.Run(seconds); return 0; }
             if (part == "locality") { LocalityBench.Run(seconds); return 0; }
-            Console.WriteLine($"{"problem",-14} {"sticks",8} {"sequential",12} {"colored x1",12} {"colored all",12} {"scalar x1",12}  ns per stick projection (median of 5)");
+            Console.WriteLine($"{"problem",-14} {"sticks",8} {"sequential",12} {"colored x1",12} {"colored all",12} {"scalar x1",12} {"C loop, JIT",12}  ns per stick projection (median of 5)");
             foreach (var (name, make) in new (string, Func<VerletParticleSystem>)[]
                      { ("chain 1000", () => BenchProblems.Chain()), ("cloth 64x64", () => BenchProblems.Cloth(64)), ("cloth 512x512", () => BenchProblems.Cloth(512)) })
             {
@@ -40,7 +40,10 @@ namespace OpenPbd.Cli
                 double one = Measure(system, SolverMode.Colored, 0, seconds);
                 double all = Measure(system, SolverMode.Colored, JobsUtility.JobWorkerMaximumCount, seconds);
                 double scalar = Measure(system, SolverMode.Colored, 0, seconds, Kernel.ScalarReference);
-                Console.WriteLine($"{name,-14} {system.StickCount,8} {seq,12:F2} {one,12:F2} {all,12:F2} {scalar,12:F2}");
+                system.OrderSticks(SolverMode.Sequential);
+                var reference = new ReferenceLoop(system, BenchProblems.H);
+                double loop = MedianNsPerStick(reference.Sweep, reference.ConstraintCount, seconds);
+                Console.WriteLine($"{name,-14} {system.StickCount,8} {seq,12:F2} {one,12:F2} {all,12:F2} {scalar,12:F2} {loop,12:F2}");
             }
             if (part == "sticks") return 0;
             Console.WriteLine();
@@ -150,22 +153,28 @@ namespace OpenPbd.Cli
                     if (mode == SolverMode.Colored && kernel == Kernel.ScalarReference) ScalarBatches(system, context);
                     else solver.Schedule(system, context, default).Complete();
                 }
-                Sweep();
-                var clock = Stopwatch.StartNew();
-                int reps = 0;
-                while (clock.Elapsed.TotalSeconds < seconds / 10) { Sweep(); reps++; }
-                reps = Math.Max(1, reps * 2);
-                var samples = new double[5];
-                for (int s = 0; s < samples.Length; s++)
-                {
-                    clock.Restart();
-                    for (int r = 0; r < reps; r++) Sweep();
-                    samples[s] = clock.Elapsed.TotalMilliseconds * 1e6 / ((double)reps * system.StickCount);
-                }
-                Array.Sort(samples);
-                return samples[2];
+                return MedianNsPerStick(Sweep, system.StickCount, seconds);
             }
             finally { JobsUtility.JobWorkerCount = saved; }
+        }
+
+        /// <summary>Median over 5 runs of about <paramref name="seconds"/> / 5 each of <paramref name="sweep"/>, in ns per stick.</summary>
+        static double MedianNsPerStick(Action sweep, int sticks, float seconds)
+        {
+            sweep();
+            var clock = Stopwatch.StartNew();
+            int reps = 0;
+            while (clock.Elapsed.TotalSeconds < seconds / 10) { sweep(); reps++; }
+            reps = Math.Max(1, reps * 2);
+            var samples = new double[5];
+            for (int s = 0; s < samples.Length; s++)
+            {
+                clock.Restart();
+                for (int r = 0; r < reps; r++) sweep();
+                samples[s] = clock.Elapsed.TotalMilliseconds * 1e6 / ((double)reps * sticks);
+            }
+            Array.Sort(samples);
+            return samples[2];
         }
 
         /// <summary>The scalar reference: every colour batch with the scalar kernel in one job on the calling thread.</summary>
