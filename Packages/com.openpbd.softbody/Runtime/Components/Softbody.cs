@@ -192,6 +192,7 @@ namespace OpenPbd.Components
             SolverSettings solverSettings = settings.ToSolverSettings(new float3(g.x, g.y, g.z));
             solverSettings.Substeps = substeps;
             m_Simulation.Settings = solverSettings;
+            m_Simulation.BoundsRadius = settings.ToCollisionSettings().DefaultRadius;
             m_Scene.LayerMask = settings.collisionLayers;
             return true;
         }
@@ -218,8 +219,8 @@ namespace OpenPbd.Components
         {
             m_Scene.ApplyImpulses();
             LastStepMilliseconds = milliseconds;
-            UpdateBounds();
-            m_MaxSpeed = SleepPolicy.MaxSpeed(Velocities);
+            m_Bounds = m_Simulation.StepBounds; // computed by the step's last job, as UpdateBounds would here
+            m_MaxSpeed = m_Simulation.StepMaxSpeed;
             if (VerletIntegration.AtSpeedLimit(m_MaxSpeed, settings.maxSpeed) && !(m_SpeedWarning is SoftbodySettings warned && SoftbodySettings.Same(settings, warned))) WarnAtSpeedLimit();
             SetSleep(SleepPolicy.AfterStep(m_Sleep, settings.ToSleepSettings(), m_MaxSpeed, step.SimulatedDt));
             if (m_Sleep.Asleep) FallAsleep();

@@ -131,6 +131,19 @@ namespace OpenPbd.Solver
         }
     }
 
+    /// <summary>The particles' <see cref="ParticleSummary"/> at the end of a step into Summary[0] (forwards to <see cref="ParticleSummary.Of"/>).</summary>
+    [BurstCompile(FloatMode = FloatMode.Deterministic)]
+    public struct SummarizeParticlesJob : IJob
+    {
+        [ReadOnly] public NativeArray<float3> Positions;
+        [ReadOnly] public NativeArray<float3> Velocities;
+        [ReadOnly] public NativeArray<float> Radii;
+        public float DefaultRadius;
+        [WriteOnly] public NativeArray<ParticleSummary> Summary;
+
+        public void Execute() => Summary[0] = ParticleSummary.Of(Positions.AsReadOnly(), Velocities.AsReadOnly(), Radii.AsReadOnly(), DefaultRadius);
+    }
+
     /// <summary>
     /// Every colour batch in turn on one thread, each in lanes of four (<see cref="StickLaneProjection.ProjectBatch"/>), and
     /// the colouring's sequential overflow batch last, stick by stick: one job per sweep instead of one per batch, for

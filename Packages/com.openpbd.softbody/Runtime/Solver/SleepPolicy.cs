@@ -78,6 +78,9 @@ namespace OpenPbd.Solver
         /// <summary>The empty box (contains nothing, overlaps nothing).</summary>
         public static WorldBounds Empty => new WorldBounds { Min = double.PositiveInfinity, Max = double.NegativeInfinity };
 
+        /// <summary>The box [lo, hi] of a frame at <paramref name="origin"/> in world coordinates (infinite corners stay infinite: the empty box stays empty).</summary>
+        public static WorldBounds FromLocal(float3 lo, float3 hi, double3 origin) => new WorldBounds { Min = origin + (double3)lo, Max = origin + (double3)hi };
+
         public bool IsEmpty => Min.x > Max.x || Min.y > Max.y || Min.z > Max.z;
     }
 
@@ -126,15 +129,22 @@ namespace OpenPbd.Solver
         /// <summary>The world bounds of particles at <paramref name="positions"/> (relative to <paramref name="origin"/>) grown by their radii.</summary>
         public static WorldBounds Bounds(NativeArray<float3>.ReadOnly positions, NativeArray<float>.ReadOnly radii, float defaultRadius, double3 origin)
         {
-            if (positions.Length == 0) return WorldBounds.Empty;
-            float3 lo = float.PositiveInfinity, hi = float.NegativeInfinity;
+            LocalBounds(positions, radii, defaultRadius, out float3 lo, out float3 hi);
+            return WorldBounds.FromLocal(lo, hi, origin);
+        }
+
+        /// <summary>The bounds [lo, hi] of particles at <paramref name="positions"/> grown by their radii, in their own frame (lo = +infinity, hi = -infinity for none).</summary>
+        public static void LocalBounds(NativeArray<float3>.ReadOnly positions, NativeArray<float>.ReadOnly radii, float defaultRadius, out float3 lo, out float3 hi)
+        {
+            float3 l = float.PositiveInfinity, h = float.NegativeInfinity; // locals, so the loop keeps them in registers
             for (int i = 0; i < positions.Length; i++)
             {
                 float r = math.max(radii[i], defaultRadius);
                 float3 p = positions[i];
-                Grow(ref lo, ref hi, p - r, p + r);
+                Grow(ref l, ref h, p - r, p + r);
             }
-            return new WorldBounds { Min = origin + (double3)lo, Max = origin + (double3)hi };
+            lo = l;
+            hi = h;
         }
 
         /// <summary>

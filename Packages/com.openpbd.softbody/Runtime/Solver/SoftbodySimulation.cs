@@ -2,6 +2,7 @@ using System;
 using System.Collections.Generic;
 using OpenPbd.Constraints;
 using OpenPbd.Dynamics;
+using Unity.Collections;
 using Unity.Jobs;
 using Unity.Jobs.LowLevel.Unsafe;
 using Unity.Mathematics;
@@ -32,7 +33,44 @@ namespace OpenPbd.Solver
             System.OrderSticks(settings.Mode);
             m_Solvers.Add(new StickSolver());
             m_Solvers.Add(new PinSolver());
+            m_Summary = new NativeArray<ParticleSummary>(1, Allocator.Persistent);
+            Summarize(ParticleSummary.Of(System.Positions.AsReadOnly(), System.Velocities.AsReadOnly(), System.Radii.AsReadOnly(), 0f));
         }
+
+        NativeArray<ParticleSummary> m_Summary; // written by the step's last job, read by EndStep
+        float m_BoundsRadius;
+
+        /// <summary>The radius (m) a particle counts with at least in <see cref="StepBounds"/> (a body's default collision radius); 0 at first.</summary>
+        public float BoundsRadius
+        {
+            get => m_BoundsRadius;
+            set
+            {
+                if (!(value >= 0f && value < float.PositiveInfinity)) throw new ArgumentException($"BoundsRadius must be finite and >= 0, got {value}", nameof(value));
+                m_BoundsRadius = value;
+            }
+        }
+
+        /// <summary>
+        /// The particles' bounds in world coordinates, each grown by its radius (at least <see cref="BoundsRadius"/>), at the
+        /// end of the last step (<see cref="EndStep"/>; at construction before it, with radius 0). Computed by the step's last
+        /// job, not by the main thread; changes made to the particles between steps are not in it.
+        /// </summary>
+        public WorldBounds StepBounds { get; private set; }
+
+        /// <summary>The largest particle speed (m/s) at the end of the last step, as <see cref="StepBounds"/> (+infinity if a velocity is not finite).</summary>
+        public float StepMaxSpeed { get; private set; }
+
+        void Summarize(in ParticleSummary summary)
+        {
+            StepBounds = summary.World(System.Origin);
+            StepMaxSpeed = summary.MaxSpeed;
+        }
+
+        /// <summary>The step's summary job after <paramref name="dependsOn"/> (the last substep's last phase).</summary>
+        JobHandle ScheduleSummary(JobHandle dependsOn) =>
+            new SummarizeParticlesJob { Positions = System.Positions, Velocities = System.Velocities, Radii = System.Radii, DefaultRadius = m_BoundsRadius, Summary = m_Summary }
+                .Schedule(dependsOn);
 
         public VerletParticleSystem System { get; }
 
@@ -298,6 +336,9 @@ namespace OpenPbd.Solver
                 MaxSpeed = m_Settings.MaxSpeed,
                 LastBatchIsSequential = System.LastBatchIsSequential,
                 Plastic = m_Plastic,
+                Radii = System.Radii,
+                SummaryRadius = m_BoundsRadius,
+                Summary = m_Summary,
             };
             m_Scheduled = frame.Schedule(dependsOn);
             FramesAsOneJob++;
@@ -364,12 +405,14 @@ namespace OpenPbd.Solver
             foreach (var solver in m_Solvers) handle = solver.ScheduleVelocityPass(System, m_Context, handle);
             PreviousSubstep = m_Step.H;
             m_Substep++;
+            if (m_Substep == m_Step.Substeps) handle = ScheduleSummary(handle);
             return m_Scheduled = handle;
         }
 
         /// <summary>
-        /// Ends the frame begun by <see cref="BeginStep"/>, once every substep was scheduled and its jobs completed: each
-        /// solver's EndFrame, the external forces cleared, time advanced, broken sticks reported.
+        /// Ends the frame begun by <see cref="BeginStep"/>, once every substep was scheduled and its jobs completed:
+        /// <see cref="StepBounds"/> and <see cref="StepMaxSpeed"/> from the last job, each solver's EndFrame, the external
+        /// forces cleared, time advanced, broken sticks reported.
         /// </summary>
         public FrameStep EndStep()
         {
@@ -378,6 +421,7 @@ namespace OpenPbd.Solver
             m_Stepping = false;
             m_Scheduled.Complete(); // already complete when the caller waited, as it must
             m_Scheduled = default;
+            Summarize(m_Summary[0]);
             foreach (var solver in m_Solvers) solver.EndFrame(System, m_Step.SimulatedDt);
             for (int i = 0; i < System.ParticleCount; i++) System.Forces[i] = float3.zero;
             Time += m_Step.SimulatedDt;
@@ -421,6 +465,7 @@ namespace OpenPbd.Solver
         {
             foreach (var owned in m_Owned) owned.Dispose();
             m_Owned.Clear();
+            if (m_Summary.IsCreated) m_Summary.Dispose();
             if (m_OwnsSystem) System.Dispose();
         }
     }

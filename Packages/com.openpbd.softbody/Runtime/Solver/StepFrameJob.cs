@@ -11,7 +11,8 @@ namespace OpenPbd.Solver
     /// Every substep of a frame as one job, for a body whose phase jobs would all run one after another on one thread
     /// anyway (<see cref="SoftbodySimulation.StepsFrameAsOneJob"/>): per substep the prediction, the multipliers cleared,
     /// the iterations (sticks, then pins), the yield pass and the commit, each by the phase job's own Execute, so the
-    /// result is bit for bit the phase-by-phase one with one job scheduled instead of about five per substep.
+    /// result is bit for bit the phase-by-phase one with one job scheduled instead of about five per substep; then the
+    /// frame's <see cref="ParticleSummary"/> (<see cref="SummarizeParticlesJob"/>).
     /// </summary>
     [BurstCompile(FloatMode = FloatMode.Deterministic)]
     public struct StepFrameJob : IJob
@@ -26,6 +27,8 @@ namespace OpenPbd.Solver
         [ReadOnly] public NativeArray<int> BatchStarts;
         [ReadOnly] public NativeArray<Pin> Pins;
         [ReadOnly] public NativeArray<StickLimit> Limits;
+        [ReadOnly] public NativeArray<float> Radii;
+        [WriteOnly] public NativeArray<ParticleSummary> Summary;
 
         /// <summary>The first substep's context; later substeps start at Time = s H with HPrevious = H.</summary>
         public SubstepContext First;
@@ -36,6 +39,9 @@ namespace OpenPbd.Solver
 
         /// <summary>Whether the yield pass runs (some stick can yield or break).</summary>
         public bool Plastic;
+
+        /// <summary>The radius a particle counts with at least in the frame's <see cref="ParticleSummary"/>.</summary>
+        public float SummaryRadius;
 
         public void Execute()
         {
@@ -60,6 +66,7 @@ namespace OpenPbd.Solver
                 var commit = new CommitJob { Positions = Positions, Velocities = Velocities, Displacements = Displacements, H = context.H };
                 for (int i = 0; i < Positions.Length; i++) commit.Execute(i);
             }
+            new SummarizeParticlesJob { Positions = Positions, Velocities = Velocities, Radii = Radii, DefaultRadius = SummaryRadius, Summary = Summary }.Execute();
         }
 
         void ProjectSticks(in SubstepContext context)

@@ -100,6 +100,46 @@ namespace OpenPbd.Editor.Tests.Solver
             Assert.That(phases.System.Positions[35].y, Is.LessThan(-0.05f), "the corner fell");
         }
 
+        [TestCase(true)]
+        [TestCase(false)]
+        public void TheStepsBoundsAndSpeedAreWhatTheMainThreadWouldCompute(bool asOneJob)
+        {
+            using var sim = Cloth(SolverMode.Colored);
+            WorldBounds start = SleepPolicy.Bounds(sim.System.Positions.AsReadOnly(), sim.System.Radii.AsReadOnly(), 0f, sim.System.Origin);
+            BitAssert.SameBits(start.Min, sim.StepBounds.Min, "before any step: min");
+            BitAssert.SameBits(start.Max, sim.StepBounds.Max, "before any step: max");
+            for (int i = 0; i < sim.System.ParticleCount; i++) sim.System.Radii[i] = i % 4 == 0 ? 0.05f : 0f; // some above the default radius
+            sim.BoundsRadius = 0.02f;
+            for (int f = 0; f < 20; f++)
+            {
+                sim.System.Forces[7] = new float3(3f * math.sin(f), 0f, 1f);
+                sim.BeginStep(FrameLengths[f % FrameLengths.Length]);
+                JobHandle handle = default;
+                if (asOneJob) handle = sim.ScheduleSubsteps(handle);
+                else while (sim.ScheduledSubsteps < sim.CurrentStep.Substeps) handle = sim.ScheduleSubstep(handle);
+                handle.Complete();
+                sim.EndStep();
+                WorldBounds expected = SleepPolicy.Bounds(sim.System.Positions.AsReadOnly(), sim.System.Radii.AsReadOnly(), 0.02f, sim.System.Origin);
+                BitAssert.SameBits(expected.Min, sim.StepBounds.Min, $"frame {f}: min");
+                BitAssert.SameBits(expected.Max, sim.StepBounds.Max, $"frame {f}: max");
+                BitAssert.SameBits(SleepPolicy.MaxSpeed(sim.System.Velocities.AsReadOnly()), sim.StepMaxSpeed, $"frame {f}: max speed");
+            }
+            Assert.That(sim.StepMaxSpeed, Is.GreaterThan(0.1f), "the cloth swings");
+            Assert.That(sim.StepBounds.Min.y, Is.LessThan(start.Min.y - 0.05), "the bounds followed the falling corner");
+        }
+
+        [Test]
+        public void BoundsRadiusRefusesNegativeAndNonFiniteValues()
+        {
+            using var sim = Cloth(SolverMode.Sequential);
+            foreach (float bad in new[] { -0.01f, float.NaN, float.PositiveInfinity })
+            {
+                var e = Assert.Throws<System.ArgumentException>(() => sim.BoundsRadius = bad);
+                StringAssert.Contains("BoundsRadius", e.Message);
+            }
+            Assert.That(sim.BoundsRadius, Is.EqualTo(0f), "left as it was");
+        }
+
         /// <summary>A solver that does not say it is idle: counted as busy.</summary>
         sealed class OpaqueSolver : IConstraintSolver
         {
