@@ -23,7 +23,10 @@ namespace OpenPbd.Solver
         readonly bool m_OwnsSystem;
         SolverSettings m_Settings;
 
-        /// <summary>Takes over <paramref name="system"/> (disposed with the simulation when <paramref name="ownsSystem"/>).</summary>
+        /// <summary>
+        /// Takes over <paramref name="system"/> (disposed with the simulation when <paramref name="ownsSystem"/>). The
+        /// simulation holds native memory of its own: dispose it either way.
+        /// </summary>
         public SoftbodySimulation(VerletParticleSystem system, SolverSettings settings, bool ownsSystem = true)
         {
             System = system ?? throw new ArgumentNullException(nameof(system));
@@ -53,8 +56,9 @@ namespace OpenPbd.Solver
 
         /// <summary>
         /// The particles' bounds in world coordinates, each grown by its radius (at least <see cref="BoundsRadius"/>), at the
-        /// end of the last step (<see cref="EndStep"/>; at construction before it, with radius 0). Computed by the step's last
-        /// job, not by the main thread; changes made to the particles between steps are not in it.
+        /// end of the last step's jobs (<see cref="EndStep"/>; at construction before it, with radius 0), moved with
+        /// <see cref="ShiftOrigin"/>. Computed by the step's last job, not by the main thread: changes made to the particles
+        /// after the jobs (by a <see cref="StickBroken"/> handler, or between steps) are not in it.
         /// </summary>
         public WorldBounds StepBounds { get; private set; }
 
@@ -204,6 +208,7 @@ namespace OpenPbd.Solver
         public void ShiftOrigin(double3 worldShift)
         {
             System.ShiftOrigin(worldShift);
+            StepBounds = new WorldBounds { Min = StepBounds.Min + worldShift, Max = StepBounds.Max + worldShift }; // moved with the world
             foreach (var solver in m_Solvers)
                 if (solver is IFloatingOrigin world) world.ShiftOrigin(worldShift);
         }
@@ -403,10 +408,11 @@ namespace OpenPbd.Solver
             handle = new CommitJob { Positions = System.Positions, Velocities = System.Velocities, Displacements = System.Displacements, H = m_Step.H }
                 .Schedule(System.ParticleCount, ParticleBatch, handle);
             foreach (var solver in m_Solvers) handle = solver.ScheduleVelocityPass(System, m_Context, handle);
+            m_Scheduled = handle;
+            if (m_Substep + 1 == m_Step.Substeps) m_Scheduled = handle = ScheduleSummary(handle); // after every pass that moves particles
             PreviousSubstep = m_Step.H;
             m_Substep++;
-            if (m_Substep == m_Step.Substeps) handle = ScheduleSummary(handle);
-            return m_Scheduled = handle;
+            return handle;
         }
 
         /// <summary>
@@ -461,8 +467,10 @@ namespace OpenPbd.Solver
             return new FrameStep { SimulatedDt = simulated, Substeps = substeps, H = simulated / substeps, Clamped = clamped };
         }
 
+        /// <summary>Completes a frame still being stepped (<see cref="CancelStep"/>), then disposes the owned solvers, the system if owned, and the simulation's own native memory.</summary>
         public void Dispose()
         {
+            CancelStep(); // its jobs may still hold the arrays
             foreach (var owned in m_Owned) owned.Dispose();
             m_Owned.Clear();
             if (m_Summary.IsCreated) m_Summary.Dispose();

@@ -39,7 +39,7 @@ namespace OpenPbd.Solver
             in NativeArray<float> inverseMasses, in NativeArray<Stick> sticks, NativeArray<float> lambdas, in SubstepContext context) =>
             ProjectGroup(first, count, positions, displacements, inverseMasses, sticks, lambdas, context);
 
-        /// <summary>Slots [start, end) stick by stick with the scalar kernel, in slot order (a mixed-model group, the sequential overflow batch).</summary>
+        /// <summary>Slots [start, end) stick by stick with the scalar kernel, in slot order (a mixed-model group, the sequential overflow batch, a sequential sweep's damper or PBD stick).</summary>
         [MethodImpl(MethodImplOptions.NoInlining)] // kept out of the lane loop, so that its code stays small
         public static void ProjectScalar(int start, int end, in NativeArray<float3> positions, NativeArray<float3> displacements,
             in NativeArray<float> inverseMasses, in NativeArray<Stick> sticks, NativeArray<float> lambdas, in SubstepContext context)

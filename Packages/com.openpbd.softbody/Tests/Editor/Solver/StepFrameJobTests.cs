@@ -1,5 +1,6 @@
 using System.Collections.Generic;
 using NUnit.Framework;
+using OpenPbd.Collision;
 using OpenPbd.Constraints;
 using OpenPbd.Dynamics;
 using OpenPbd.Solver;
@@ -124,8 +125,57 @@ namespace OpenPbd.Editor.Tests.Solver
                 BitAssert.SameBits(expected.Max, sim.StepBounds.Max, $"frame {f}: max");
                 BitAssert.SameBits(SleepPolicy.MaxSpeed(sim.System.Velocities.AsReadOnly()), sim.StepMaxSpeed, $"frame {f}: max speed");
             }
+            Assert.That(sim.FramesAsOneJob, Is.EqualTo(asOneJob ? 20 : 0), asOneJob ? "as one job" : "phase by phase");
             Assert.That(sim.StepMaxSpeed, Is.GreaterThan(0.1f), "the cloth swings");
             Assert.That(sim.StepBounds.Min.y, Is.LessThan(start.Min.y - 0.05), "the bounds followed the falling corner");
+        }
+
+        [Test]
+        public void TheStepsSpeedComesAfterTheContactsVelocityPass()
+        {
+            // A rod dropped flat onto a bouncy ground, one substep a frame: the bounce (restitution, the contacts' velocity
+            // pass) happens in a frame's last substep.
+            var particles = new List<Particle>
+            {
+                new Particle { Position = new float3(0f, 0.3f, 0f), Mass = 1f, Radius = 0.02f },
+                new Particle { Position = new float3(0.2f, 0.3f, 0f), Mass = 1f, Radius = 0.02f },
+            };
+            var system = new VerletParticleSystem(particles, new List<Stick> { Bodies.Xpbd(0, 1, 0.2f, 0f) }, null);
+            using var sim = new SoftbodySimulation(system, Bodies.Settings(1f / 60f, 1, 2, new float3(0f, -9.81f, 0f)));
+            var ground = ColliderShape.Plane(float3.zero, new float3(0f, 1f, 0f));
+            ground.Restitution = 0.8f;
+            using var collisions = new CollisionSolver(new[] { ground }, CollisionSettings.Default);
+            sim.AddConstraintSolver(collisions);
+            float rising = 0f;
+            for (int f = 0; f < 40; f++)
+            {
+                sim.Step(1f / 60f);
+                BitAssert.SameBits(SleepPolicy.MaxSpeed(sim.System.Velocities.AsReadOnly()), sim.StepMaxSpeed, $"frame {f}: max speed");
+                rising = math.max(rising, sim.System.Velocities[0].y);
+            }
+            Assert.That(sim.FramesAsOneJob, Is.EqualTo(0), "a busy collision solver: phase by phase");
+            Assert.That(rising, Is.GreaterThan(1f), "the rod bounced (it hits at about 2.4 m/s)");
+        }
+
+        [Test]
+        public void TheStepsBoundsMoveWithAShiftedOrigin()
+        {
+            using var sim = Cloth(SolverMode.Sequential);
+            sim.Step(1f / 60f);
+            WorldBounds before = sim.StepBounds;
+            var shift = new double3(-5000.0, 0.0, 2500.0);
+            sim.ShiftOrigin(shift);
+            WorldBounds expected = SleepPolicy.Bounds(sim.System.Positions.AsReadOnly(), sim.System.Radii.AsReadOnly(), 0f, sim.System.Origin);
+            Near(expected.Min, sim.StepBounds.Min, "min");
+            Near(expected.Max, sim.StepBounds.Max, "max");
+            Near(before.Min + shift, sim.StepBounds.Min, "moved by the shift");
+        }
+
+        static void Near(double3 expected, double3 actual, string what)
+        {
+            Assert.That(actual.x, Is.EqualTo(expected.x).Within(1e-9), what + ".x");
+            Assert.That(actual.y, Is.EqualTo(expected.y).Within(1e-9), what + ".y");
+            Assert.That(actual.z, Is.EqualTo(expected.z).Within(1e-9), what + ".z");
         }
 
         [Test]

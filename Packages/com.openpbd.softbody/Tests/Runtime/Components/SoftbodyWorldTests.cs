@@ -42,6 +42,36 @@ namespace OpenPbd.Tests.Components
             return y;
         }
 
+        [UnityTest] public IEnumerator TheBoundsHoldTheDefaultRadiusSteppedTogether() => BoundsHoldTheDefaultRadius(true);
+        [UnityTest] public IEnumerator TheBoundsHoldTheDefaultRadiusSteppedAlone() => BoundsHoldTheDefaultRadius(false);
+
+        /// <summary>A falling cube's WorldBounds after each step are its particles' bounds grown by the collision default radius, as the main thread computes them.</summary>
+        IEnumerator BoundsHoldTheDefaultRadius(bool world)
+        {
+            SoftbodyWorld.Enabled = world;
+            var settings = Settings();
+            settings.particleRadius = 0f; // the lattice's particles keep radius 0, the collision default radius counts
+            var body = m_Scene.Cube(new Vector3(0f, 2f, 0f), 0.5f, 0.125f, 1e-6f, settings);
+            float radius = settings.ToCollisionSettings().DefaultRadius;
+            Assert.That(radius, Is.GreaterThan(0f));
+            for (int f = 0; f < 5; f++)
+            {
+                yield return SoftbodyScene.FixedSteps(1);
+                var particles = body.Particles;
+                var expected = Solver.SleepPolicy.Bounds(particles.Positions.AsReadOnly(), particles.Radii.AsReadOnly(), body.settings.ToCollisionSettings().DefaultRadius, particles.Origin);
+                Assert.That(body.WorldBounds.Min, Is.EqualTo(expected.Min), $"step {f}: min");
+                Assert.That(body.WorldBounds.Max, Is.EqualTo(expected.Max), $"step {f}: max");
+            }
+            float low = float.PositiveInfinity, high = float.NegativeInfinity;
+            for (int i = 0; i < body.ParticleCount; i++)
+            {
+                low = Mathf.Min(low, body.LocalPositions[i].y);
+                high = Mathf.Max(high, body.LocalPositions[i].y);
+                Assert.That(body.Particles.Radii[i], Is.LessThan(radius), $"particle {i}: the default radius is the larger");
+            }
+            Assert.That(body.WorldBounds.Max.y - body.WorldBounds.Min.y, Is.EqualTo(high - low + 2 * radius).Within(1e-4), "the particles' height and twice the default radius");
+        }
+
         [UnityTest] public IEnumerator EveryBodyIsSteppedOncePerFixedStepInOneSchedule() => EveryBodyStepsOncePerFixedStep(true);
         [UnityTest] public IEnumerator WithTheWorldOffEveryBodyStillStepsOncePerFixedStep() => EveryBodyStepsOncePerFixedStep(false);
 
