@@ -87,6 +87,8 @@ namespace OpenPbd.Components
         [Tooltip("Level of detail: an unseen body is not stepped at all and keeps its skin's last pose.")]
         public bool freezeWhenInvisible;
 
+        static readonly SoftbodySettings s_Default = Default;
+
         public static SoftbodySettings Default => new SoftbodySettings
         {
             substeps = 10,
@@ -121,7 +123,7 @@ namespace OpenPbd.Components
         /// </summary>
         public bool Sanitize(List<string> changes = null)
         {
-            var d = Default;
+            SoftbodySettings d = s_Default; // every body calls this every step: not a new Default each time
             bool changed = false;
             substeps = Clamp(nameof(substeps), substeps, 1, MaxSubsteps, changes, ref changed);
             iterations = Clamp(nameof(iterations), iterations, 1, MaxIterations, changes, ref changed);
