@@ -660,10 +660,10 @@ namespace OpenPbd.Components
         /// <summary>Floating origin: the world moved by <paramref name="worldShift"/>; the body and its colliders move with it.</summary>
         public void ShiftOrigin(Vector3 worldShift)
         {
-            RequireBuilt().ShiftOrigin(new double3(worldShift.x, worldShift.y, worldShift.z));
+            var shift = new double3(worldShift.x, worldShift.y, worldShift.z);
+            RequireBuilt().ShiftOrigin(shift);
             m_SleepPosition += worldShift; // the world moved, this transform with it: not a user's move
-            m_Bounds.Min += new double3(worldShift.x, worldShift.y, worldShift.z);
-            m_Bounds.Max += new double3(worldShift.x, worldShift.y, worldShift.z);
+            m_Bounds = m_Bounds.Moved(shift);
         }
 
         #region Preview (the editor's gizmos)

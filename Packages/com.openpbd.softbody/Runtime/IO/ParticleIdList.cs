@@ -110,7 +110,7 @@ namespace OpenPbd.IO
         {
             if (m_Ids != null || id == null) return false;
             if (m_Count == 0) return id.Length > 0 && id[id.Length - 1] == '0';
-            return Number(id, m_Prefix.Length) == m_Count && id.StartsWith(m_Prefix, StringComparison.Ordinal);
+            return NumberOf(id) == m_Count;
         }
 
         /// <summary>The index of the first particle with id <paramref name="id"/>, or -1.</summary>
@@ -143,9 +143,12 @@ namespace OpenPbd.IO
         int NumberedIndexOf(string id)
         {
             if (id == null || m_Count == 0) return -1;
-            int index = Number(id, m_Prefix.Length);
-            return index >= 0 && index < m_Count && id.StartsWith(m_Prefix, StringComparison.Ordinal) ? index : -1;
+            int index = NumberOf(id);
+            return index >= 0 && index < m_Count ? index : -1;
         }
+
+        /// <summary>The number <paramref name="id"/> writes after the prefix (see <see cref="Number"/>), or -1 when it does not start with the prefix.</summary>
+        int NumberOf(string id) => id.StartsWith(m_Prefix, StringComparison.Ordinal) ? Number(id, m_Prefix.Length) : -1;
 
         /// <summary>Turns the numbered ids into strings, for an id that breaks the pattern.</summary>
         void Unnumber()

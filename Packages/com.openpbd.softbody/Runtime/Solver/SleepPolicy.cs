@@ -82,6 +82,9 @@ namespace OpenPbd.Solver
         public static WorldBounds FromLocal(float3 lo, float3 hi, double3 origin) => new WorldBounds { Min = origin + (double3)lo, Max = origin + (double3)hi };
 
         public bool IsEmpty => Min.x > Max.x || Min.y > Max.y || Min.z > Max.z;
+
+        /// <summary>The box moved by <paramref name="shift"/> (m), as a floating origin moves the world (the empty box stays empty).</summary>
+        public WorldBounds Moved(double3 shift) => new WorldBounds { Min = Min + shift, Max = Max + shift };
     }
 
     /// <summary>

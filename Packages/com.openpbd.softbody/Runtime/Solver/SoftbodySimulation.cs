@@ -208,7 +208,7 @@ namespace OpenPbd.Solver
         public void ShiftOrigin(double3 worldShift)
         {
             System.ShiftOrigin(worldShift);
-            StepBounds = new WorldBounds { Min = StepBounds.Min + worldShift, Max = StepBounds.Max + worldShift }; // moved with the world
+            StepBounds = StepBounds.Moved(worldShift);
             foreach (var solver in m_Solvers)
                 if (solver is IFloatingOrigin world) world.ShiftOrigin(worldShift);
         }
