@@ -78,7 +78,7 @@ namespace OpenPbd.Cli
                 // Every frame counts for the summary's max strain, whichever frames the report holds.
                 var e = Energy.Measure(sim.System, settings.Gravity, sim.PreviousSubstep);
                 maxStrain = Math.Max(maxStrain, e.MaxStrain);
-                if (clampedFrame < 0 && VerletIntegration.AtSpeedLimit(SleepPolicy.MaxSpeed(sim.System.Velocities.AsReadOnly()), settings.MaxSpeed)) clampedFrame = f + 1;
+                if (clampedFrame < 0 && VerletIntegration.AtSpeedLimit(sim.StepMaxSpeed, settings.MaxSpeed)) clampedFrame = f + 1;
                 if (report != null && (f + 1) % every == 0) report.Frame(sim, config.ParticleIds, e);
                 film?.Capture(f + 1, sim.Time, sim.System);
                 gif?.Capture(f + 1, sim.Time, sim.System);
