@@ -7,7 +7,8 @@ namespace OpenPbd.Shims.Tests
 {
     /// <summary>
     /// Bounds conventions: Mesh.bounds and RecalculateBounds, Renderer.bounds (world) and localBounds, and a
-    /// SkinnedMeshRenderer's local bounds in its root bone's space (its own Transform's without a root bone).
+    /// SkinnedMeshRenderer's local bounds in its root bone's space (its own Transform's without a root bone); Encapsulate
+    /// and SetMinMax as in Runtime/Export/Geometry/Bounds.cs.
     /// </summary>
     public class BoundsTests
     {
@@ -89,6 +90,22 @@ namespace OpenPbd.Shims.Tests
             Near(Vector3.zero, renderer.bounds.center, "back to the local bounds in the root bone's space");
             renderer.ResetLocalBounds();
             Assert.Throws<NotSupportedException>(() => { var _ = renderer.localBounds; }, "Unity's precomputed default is not modelled");
+        }
+
+        [Test]
+        public void EncapsulateSetsTheBoxFromItsCornersAsUnityDoes()
+        {
+            var b = new Bounds(new Vector3(1f, 0f, 0f), new Vector3(2f, 2f, 2f));
+            b.Encapsulate(new Bounds(new Vector3(5f, 0f, 0f), new Vector3(2f, 4f, 2f)));
+            Assert.That(b.min, Is.EqualTo(new Vector3(0f, -2f, -1f)));
+            Assert.That(b.max, Is.EqualTo(new Vector3(6f, 2f, 1f)));
+            // Unity's SetMinMax: extents = (max - min) * 0.5, then center = min + extents (not (min + max) * 0.5).
+            var r = new Bounds();
+            Vector3 lo = new Vector3(0.1f, 0.1f, 0.1f), hi = new Vector3(0.7f, 1e7f, 3f);
+            r.SetMinMax(lo, hi);
+            Vector3 extents = (hi - lo) * 0.5f;
+            Assert.That(r.extents, Is.EqualTo(extents));
+            Assert.That(r.center, Is.EqualTo(lo + extents));
         }
 
         [Test]

@@ -2,7 +2,8 @@ namespace UnityEngine
 {
     /// <summary>
     /// Shim of UnityEngine.Bounds (Runtime/Export/Geometry/Bounds.cs in UnityCsReference): an axis-aligned box given by
-    /// its center and extents (half the size).
+    /// its center and extents (half the size). SetMinMax and both Encapsulate overloads round as
+    /// Unity's do (extents from the corners first, then center = min + extents).
     /// </summary>
     public struct Bounds
     {
@@ -22,11 +23,20 @@ namespace UnityEngine
         public bool Intersects(Bounds bounds) =>
             min.x <= bounds.max.x && max.x >= bounds.min.x && min.y <= bounds.max.y && max.y >= bounds.min.y && min.z <= bounds.max.z && max.z >= bounds.min.z;
 
-        public void Encapsulate(Vector3 point)
+        /// <summary>Sets the box from its corners as Unity does: extents = (max - min) * 0.5, center = min + extents.</summary>
+        public void SetMinMax(Vector3 min, Vector3 max)
         {
-            Vector3 lo = Vector3.Min(min, point), hi = Vector3.Max(max, point);
-            center = (lo + hi) * 0.5f;
-            extents = (hi - lo) * 0.5f;
+            extents = (max - min) * 0.5f;
+            center = min + extents;
+        }
+
+        public void Encapsulate(Vector3 point) => SetMinMax(Vector3.Min(min, point), Vector3.Max(max, point));
+
+        /// <summary>Grows the box to hold <paramref name="bounds"/>: its two corners encapsulated in turn, as Unity does.</summary>
+        public void Encapsulate(Bounds bounds)
+        {
+            Encapsulate(bounds.center - bounds.extents);
+            Encapsulate(bounds.center + bounds.extents);
         }
     }
 }

@@ -312,7 +312,7 @@ namespace OpenPbd.Components
             if (!Physics.gravity.Equals(m_SleepGravity)) return WakeReason.Gravity;
             var t = transform;
             if (!t.position.Equals(m_SleepPosition) || !t.rotation.Equals(m_SleepRotation) || !t.lossyScale.Equals(m_SleepScale)) return WakeReason.Transform;
-            if (m_Scene.SceneChanged(m_Simulation.System, dt)) return WakeReason.Contact;
+            if (SoftbodyWorld.SleeperSceneChanged(this, dt)) return WakeReason.Contact; // no query of its own while its group saw no change near it
             float margin = SleepSettings.Default.ContactMargin;
             var awake = SoftbodyWorld.AwakeBodies; // the awake ones only: a sleeper costs nothing per other sleeper
             for (int i = 0; i < awake.Count; i++) // not foreach: a sleeping body allocates nothing

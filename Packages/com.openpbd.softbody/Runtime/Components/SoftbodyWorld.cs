@@ -1,5 +1,6 @@
 using System.Collections.Generic;
 using OpenPbd.Solver;
+using OpenPbd.UnityScene;
 using UnityEngine;
 
 namespace OpenPbd.Components
@@ -11,7 +12,7 @@ namespace OpenPbd.Components
     /// main-thread checks (rebuilds, sleeping, level of detail), then every awake body's jobs scheduled before any is
     /// waited for, so the bodies share the worker threads and the main thread waits once; bodies whose bounds meet
     /// collide with each other there (each one's layer in the other's collision layers). Sleeping and frozen bodies
-    /// schedule nothing.
+    /// schedule nothing; the sleepers' scene checks share one OverlapBox per group of nearby sleepers (SleeperGroups).
     /// </summary>
     public static class SoftbodyWorld
     {
@@ -22,6 +23,7 @@ namespace OpenPbd.Components
         static readonly List<FrameStep> s_Steps = new List<FrameStep>();
         static readonly System.Diagnostics.Stopwatch s_Timer = new System.Diagnostics.Stopwatch();
         static SimulationWorld s_World;
+        static readonly SleeperGroups[] s_Sleepers = { new SleeperGroups(), new SleeperGroups() }; // per update mode
         static double s_LastFixedTime = double.NaN;
         static int s_LastFrame = -1;
 
@@ -36,6 +38,15 @@ namespace OpenPbd.Components
 
         /// <summary>Bodies whose jobs the last <see cref="Step"/> scheduled (awake and not frozen).</summary>
         public static int LastSteppedBodies { get; private set; }
+
+        /// <summary>
+        /// OverlapBox queries the sleeping bodies' scene checks made in the last <see cref="Step"/>: one per group of nearby
+        /// sleepers, plus one for each sleeper a change in the scene reached (see the manual's sleeping section).
+        /// </summary>
+        public static int LastSleeperQueries { get; private set; }
+
+        /// <summary>Groups the sleeping bodies of the last <see cref="Step"/>'s update mode share a query in.</summary>
+        public static int LastSleeperGroups { get; private set; }
 
         /// <summary>Pairs of bodies in contact in the last <see cref="Step"/>.</summary>
         public static int LastBodyPairs => s_World?.LastBodyPairs ?? 0;
@@ -88,10 +99,18 @@ namespace OpenPbd.Components
             if (s_Bodies.Count > 0) return;
             s_LastFixedTime = double.NaN;
             s_LastFrame = -1;
+            foreach (var sleepers in s_Sleepers) sleepers.Clear();
             if (s_World == null) return;
             s_World.Dispose();
             s_World = null;
         }
+
+        /// <summary>
+        /// A sleeping body's scene check: skipped while this step's query of its group of nearby sleepers shows nothing near
+        /// it changed, its own <see cref="SceneColliders.SceneChanged"/> otherwise (and outside <see cref="Step"/>).
+        /// </summary>
+        internal static bool SleeperSceneChanged(Softbody body, float dt) =>
+            s_Sleepers[(int)body.settings.updateMode].SceneChanged(body.SceneColliders, body.Simulation.System, dt);
 
         /// <summary>A body's FixedUpdate or Update: the first call of the fixed step (frame) steps every body of its update mode.</summary>
         internal static void StepDue(Softbody caller, float dt)
@@ -129,6 +148,12 @@ namespace OpenPbd.Components
             s_Snapshot.AddRange(s_Bodies); // a rebuild's events may enable or disable bodies
             s_Due.Clear();
             s_Members.Clear();
+            var sleepers = s_Sleepers[(int)mode];
+            sleepers.BeginStep();
+            foreach (var body in s_Snapshot)
+                if (body != null && body.isActiveAndEnabled && body.settings.updateMode == mode && body.IsSleeping && body.IsBuilt)
+                    sleepers.Add(body.SceneColliders, body.Simulation.System, dt);
+            sleepers.Query();
             foreach (var body in s_Snapshot)
             {
                 if (body == null || !body.isActiveAndEnabled || body.settings.updateMode != mode) continue;
@@ -138,6 +163,9 @@ namespace OpenPbd.Components
                 }
                 catch (System.Exception e) { Debug.LogException(e, body); } // one body's failure skips that body only
             }
+            sleepers.EndStep();
+            LastSleeperQueries = sleepers.LastQueries;
+            LastSleeperGroups = sleepers.GroupCount;
             s_Snapshot.Clear();
             for (int k = s_Due.Count - 1; k >= 0; k--) // a later body's rebuild events may have disabled an earlier one
                 if (!(s_Due[k].isActiveAndEnabled && s_Due[k].IsBuilt)) s_Due.RemoveAt(k);

@@ -122,18 +122,24 @@ namespace OpenPbd.UnityScene
         void Gather(double3 origin)
         {
             m_FoundCount = 0;
-            if (!math.all(m_BoxLo <= m_BoxHi)) return; // no particle
-            float3 lo = m_BoxLo, hi = m_BoxHi;
-            double3 centre = origin + (double3)((lo + hi) * 0.5f);
-            float3 half = (hi - lo) * 0.5f + m_Settings.Margin + m_Settings.DefaultRadius;
-            var c = new Vector3((float)centre.x, (float)centre.y, (float)centre.z);
-            var e = new Vector3(half.x, half.y, half.z);
+            if (!QueryBox(origin, out var c, out var e)) return; // no particle
             while (true)
             {
                 int n = UnityEngine.Physics.OverlapBoxNonAlloc(c, e, m_Found, Quaternion.identity, LayerMask, QueryTriggerInteraction.Ignore);
                 if (n < m_Found.Length) { m_FoundCount = Keep(n); return; }
                 m_Found = new Collider[m_Found.Length * 2]; // full: there may be more
             }
+        }
+
+        /// <summary>The world box <see cref="Gather"/> queries: the swept box grown by margin and radius (false with no particle).</summary>
+        bool QueryBox(double3 origin, out Vector3 centre, out Vector3 halfExtents)
+        {
+            float3 lo = m_BoxLo, hi = m_BoxHi;
+            double3 c = origin + (double3)((lo + hi) * 0.5f);
+            float3 half = (hi - lo) * 0.5f + m_Settings.Margin + m_Settings.DefaultRadius;
+            centre = new Vector3((float)c.x, (float)c.y, (float)c.z);
+            halfExtents = new Vector3(half.x, half.y, half.z);
+            return math.all(lo <= hi);
         }
 
         /// <summary>Keeps the enabled colliders the solver can map that are not the body's own (compacting); returns how many.</summary>
@@ -258,6 +264,20 @@ namespace OpenPbd.UnityScene
         /// </summary>
         public void ForgetSleepBox() => m_SleepBoxDt = float.NaN;
 
+        /// <summary>For a sleeping body: the world box <see cref="SceneChanged"/> queries at <paramref name="frameDt"/> (false with no particle).</summary>
+        internal bool SleepQueryBox(VerletParticleSystem system, float frameDt, out Vector3 centre, out Vector3 halfExtents)
+        {
+            EnsureSleepBox(system, frameDt);
+            return QueryBox(system.Origin, out centre, out halfExtents);
+        }
+
+        void EnsureSleepBox(VerletParticleSystem system, float frameDt)
+        {
+            if (frameDt == m_SleepBoxDt) return; // a sleeping body's particles do not move: its swept box is computed once per dt
+            SweepBox(system, frameDt);
+            m_SleepBoxDt = frameDt;
+        }
+
         /// <summary>
         /// For a sleeping body (which runs no frame): whether the scene around it changed since its last frame. True when a
         /// collider came into range (its bounds grown by how far it can move in <paramref name="frameDt"/>) or left it, was
@@ -266,11 +286,7 @@ namespace OpenPbd.UnityScene
         /// </summary>
         public bool SceneChanged(VerletParticleSystem system, float frameDt)
         {
-            if (!(frameDt == m_SleepBoxDt)) // a sleeping body's particles do not move: its swept box is computed once per dt
-            {
-                SweepBox(system, frameDt);
-                m_SleepBoxDt = frameDt;
-            }
+            EnsureSleepBox(system, frameDt);
             Gather(system.Origin);
             if (m_FoundCount != m_Colliders.Count) return true;
             for (int i = 0; i < m_FoundCount; i++) if (!m_Current.Contains(m_Found[i])) return true;
@@ -279,8 +295,7 @@ namespace OpenPbd.UnityScene
             {
                 var t = m_Colliders[i].transform;
                 if (!t.position.Equals(m_TransformPositions[i]) || !t.rotation.Equals(m_TransformRotations[i])) return true;
-                var body = m_Colliders[i].attachedRigidbody;
-                if (body != null && !body.isKinematic && (!body.velocity.Equals(Vector3.zero) || !body.angularVelocity.Equals(Vector3.zero))) return true;
+                if (UnityColliders.MovingDynamic(m_Colliders[i])) return true;
             }
             return false;
         }

@@ -31,6 +31,13 @@ namespace OpenPbd.UnityScene
             return found;
         }
 
+        /// <summary>Whether the collider belongs to a dynamic (non-kinematic) Rigidbody that moves or turns: what a sleeping body near it wakes for.</summary>
+        public static bool MovingDynamic(Collider c)
+        {
+            var body = c.attachedRigidbody;
+            return body != null && !body.isKinematic && (!body.velocity.Equals(Vector3.zero) || !body.angularVelocity.Equals(Vector3.zero));
+        }
+
         static float3 F(Vector3 v) => new float3(v.x, v.y, v.z);
         static quaternion Q(Quaternion q) => new quaternion(q.x, q.y, q.z, q.w);
 

@@ -1,0 +1,226 @@
+using System.Collections;
+using System.Collections.Generic;
+using NUnit.Framework;
+using OpenPbd.Components;
+using OpenPbd.Solver;
+using UnityEngine;
+using UnityEngine.TestTools;
+
+namespace OpenPbd.Tests.Components
+{
+    /// <summary>
+    /// PlayMode: sleeping bodies near each other share one scene query a step (SoftbodyWorld.LastSleeperQueries counts the
+    /// queries, never times them), and a change in the scene still wakes exactly the sleepers it reaches: each kind of
+    /// change near one sleeper of a row wakes that one alone, and after random changes every sleeper left asleep would
+    /// find nothing changed by its own query (SceneColliders.SceneChanged, the exact check).
+    /// </summary>
+    public class SoftbodySleeperGroupsTests
+    {
+        SoftbodyScene m_Scene;
+
+        [SetUp] public void SetUp() => m_Scene = new SoftbodyScene();
+        [TearDown] public void TearDown() => m_Scene.Dispose();
+
+        static SoftbodySettings Settings()
+        {
+            var s = SoftbodySettings.Default;
+            s.particleRadius = 0.03f;
+            s.substeps = 20;
+            return s;
+        }
+
+        /// <summary><paramref name="count"/> 0.5 m jelly cubes 1.5 m apart along x on one ground, stepped until all sleep.</summary>
+        IEnumerator RowAsleep(List<Softbody> row, int count, float spacing = 1.5f)
+        {
+            m_Scene.Ground(new Vector3(spacing * (count - 1) * 0.5f, 0f, 0f), spacing * count + 10f);
+            for (int k = 0; k < count; k++) row.Add(m_Scene.Cube(new Vector3(spacing * k, 0.3f, 0f), 0.5f, 0.125f, 1e-6f, Settings()));
+            for (int i = 0; i < 500 && !row.TrueForAll(b => b.IsSleeping); i++) yield return new WaitForFixedUpdate();
+            Assert.That(row.TrueForAll(b => b.IsSleeping), Is.True, "the row came to rest and fell asleep");
+            yield return new WaitForFixedUpdate(); // the last to fall asleep has had its own first check
+        }
+
+        /// <summary>A static 0.2 m x 1 m x 1 m wall whose face is 4 cm beside the +x side of the cube centred at x = <paramref name="x"/>: in range, not touching.</summary>
+        GameObject WallBeside(float x)
+        {
+            var wall = m_Scene.Track(new GameObject("wall"));
+            wall.transform.position = new Vector3(x + 0.36f, 0.5f, 0f);
+            wall.AddComponent<BoxCollider>().size = new Vector3(0.2f, 1f, 1f);
+            return wall;
+        }
+
+        [UnityTest]
+        public IEnumerator SleepersOnOneGroundShareOneQueryAStep()
+        {
+            var row = new List<Softbody>();
+            yield return RowAsleep(row, 6);
+            for (int i = 0; i < 20; i++)
+            {
+                yield return new WaitForFixedUpdate();
+                Assert.That(SoftbodyWorld.LastSleeperQueries, Is.EqualTo(1), "six sleepers, nothing changes: one query for all (alone, six)");
+            }
+            Assert.That(SoftbodyWorld.LastSleeperGroups, Is.EqualTo(1));
+            Assert.That(row.TrueForAll(b => b.IsSleeping), Is.True);
+        }
+
+        public enum Change { Teleport, TeleportAway, Turn, Appear, Disable, Destroy, Layer, DynamicPush }
+
+        [UnityTest] public IEnumerator TeleportingAColliderNearOneSleeperWakesItAlone() => ChangeNearOneSleeper(Change.Teleport);
+        [UnityTest] public IEnumerator TeleportingAColliderAwayFromOneSleeperWakesItAlone() => ChangeNearOneSleeper(Change.TeleportAway);
+        [UnityTest] public IEnumerator TurningAColliderNearOneSleeperWakesItAlone() => ChangeNearOneSleeper(Change.Turn);
+        [UnityTest] public IEnumerator AColliderAppearingNearOneSleeperWakesItAlone() => ChangeNearOneSleeper(Change.Appear);
+        [UnityTest] public IEnumerator DisablingAColliderNearOneSleeperWakesItAlone() => ChangeNearOneSleeper(Change.Disable);
+        [UnityTest] public IEnumerator DestroyingAColliderNearOneSleeperWakesItAlone() => ChangeNearOneSleeper(Change.Destroy);
+        [UnityTest] public IEnumerator MovingAColliderNearOneSleeperToAnotherLayerWakesItAlone() => ChangeNearOneSleeper(Change.Layer);
+        [UnityTest] public IEnumerator PushingADynamicRigidbodyNearOneSleeperWakesItAlone() => ChangeNearOneSleeper(Change.DynamicPush);
+
+        /// <summary>A change to a wall beside the third of five sleepers: it wakes that one alone, which alone queries again.</summary>
+        IEnumerator ChangeNearOneSleeper(Change change)
+        {
+            var row = new List<Softbody>();
+            GameObject wall = change == Change.Appear ? null : WallBeside(1.5f * 2);
+            Rigidbody rb = null;
+            if (change == Change.DynamicPush)
+            {
+                rb = wall.AddComponent<Rigidbody>();
+                rb.useGravity = false;
+            }
+            yield return RowAsleep(row, 5);
+            Assert.That(row[2].SceneColliders.Colliders.Count, Is.EqualTo(change == Change.Appear ? 1 : 2), "the wall in the third cube's range");
+            switch (change)
+            {
+                case Change.Teleport: wall.transform.position += new Vector3(-0.01f, 0f, 0f); break;
+                case Change.TeleportAway: wall.transform.position = new Vector3(1.5f * 3.5f, 0.5f, 0f); break; // between the next two: in no one's range
+                case Change.Turn: wall.transform.rotation = Quaternion.Euler(0f, 5f, 0f); break;
+                case Change.Appear: WallBeside(1.5f * 2); break;
+                case Change.Disable: wall.GetComponent<BoxCollider>().enabled = false; break;
+                case Change.Destroy: Object.DestroyImmediate(wall.GetComponent<BoxCollider>()); break;
+                case Change.Layer: wall.layer = 2; break; // Ignore Raycast: not in the bodies' collision layers
+                case Change.DynamicPush: rb.velocity = new Vector3(0f, 0.1f, 0f); break;
+            }
+            yield return new WaitForFixedUpdate();
+            for (int k = 0; k < row.Count; k++)
+                Assert.That(row[k].IsSleeping, Is.EqualTo(k != 2), k == 2 ? "the cube beside the change woke" : $"cube {k}, out of its reach, sleeps on");
+            Assert.That(row[2].LastWakeReason, Is.EqualTo(WakeReason.Contact));
+            Assert.That(SoftbodyWorld.LastSleeperQueries, Is.EqualTo(2), "the group's query and the reached sleeper's own");
+        }
+
+        [UnityTest]
+        public IEnumerator AChangeBetweenSleepersOutOfEachOnesReachWakesNoneAndCostsNoQueryOfTheirOwn()
+        {
+            var row = new List<Softbody>();
+            var post = WallBeside(0f);
+            post.transform.position = new Vector3(0.75f, 0.5f, 0f); // halfway between the first two cubes: 50 cm from each
+            yield return RowAsleep(row, 4);
+            for (int i = 0; i < 10; i++)
+            {
+                post.transform.position += new Vector3(0f, 0f, 0.01f); // moved every step, inside the group's box
+                yield return new WaitForFixedUpdate();
+                Assert.That(SoftbodyWorld.LastSleeperQueries, Is.EqualTo(1), "its bounds meet no sleeper's box");
+            }
+            Assert.That(row.TrueForAll(b => b.IsSleeping), Is.True);
+        }
+
+        [UnityTest]
+        public IEnumerator AfterRandomChangesEverySleeperLeftAsleepWouldFindNothingChangedAlone()
+        {
+            var row = new List<Softbody>();
+            var random = new System.Random(7);
+            var posts = new List<GameObject>();
+            for (int i = 0; i < 12; i++)
+            {
+                var post = m_Scene.Track(new GameObject("post " + i));
+                post.transform.position = new Vector3((float)random.NextDouble() * 12f - 0.75f, 0.5f, 1.2f + (float)random.NextDouble());
+                post.AddComponent<BoxCollider>().size = new Vector3(0.1f, 1f, 0.1f);
+                posts.Add(post);
+            }
+            yield return RowAsleep(row, 8);
+            int woken = 0, shared = 0, alone = 0;
+            for (int step = 0; step < 150; step++)
+            {
+                // Now and then a post moves (a little, or anywhere near the row), turns, leaves, comes back or changes layer.
+                var post = posts[random.Next(posts.Count)];
+                var collider = post.GetComponent<BoxCollider>();
+                switch (random.Next(8))
+                {
+                    case 0: post.transform.position += new Vector3(0f, 0f, (float)random.NextDouble() * 0.1f - 0.05f); break;
+                    case 1: post.transform.position = new Vector3((float)random.NextDouble() * 12f - 0.75f, 0.5f, 0.2f + (float)random.NextDouble() * 0.8f); break;
+                    case 2: post.transform.rotation = Quaternion.Euler(0f, random.Next(90), 0f); break;
+                    case 3: collider.enabled = !collider.enabled; break;
+                    case 4: post.layer = post.layer == 0 ? 2 : 0; break;
+                }
+                yield return new WaitForFixedUpdate();
+                for (int k = 0; k < row.Count; k++)
+                {
+                    var body = row[k];
+                    if (!body.IsSleeping) { woken++; continue; }
+                    alone++;
+                    Assert.That(body.SceneColliders.SceneChanged(body.Simulation.System, SoftbodyScene.Step), Is.False,
+                        $"step {step}: cube {k} sleeps on, so its own exact check finds nothing changed");
+                }
+                shared += SoftbodyWorld.LastSleeperQueries;
+            }
+            Assert.That(woken, Is.GreaterThan(0), "some changes reached a sleeper");
+            Assert.That(shared, Is.LessThan(alone / 2), "and the sleepers shared their queries");
+        }
+
+        [UnityTest]
+        public IEnumerator ASleeperThrownAtAColliderItsGroupAlreadyFoundSeesIt()
+        {
+            var row = new List<Softbody>();
+            var post = WallBeside(0f);
+            post.transform.position = new Vector3(0.75f, 0.5f, 0f); // between the two cubes, in neither one's range at rest
+            yield return RowAsleep(row, 2);
+            yield return SoftbodyScene.FixedSteps(3);
+            Assert.That(SoftbodyWorld.LastSleeperQueries, Is.EqualTo(1), "the group's query finds the post, unchanged");
+            var thrown = row[1];
+            for (int i = 0; i < thrown.ParticleCount; i++) thrown.AddImpulse(i, thrown.Particles.Masses[i] * new Vector3(-30f, 0f, 0f));
+            thrown.Sleep(); // asleep before any step, at 30 m/s toward the post: its swept box now reaches it
+            yield return new WaitForFixedUpdate();
+            Assert.That(thrown.IsSleeping, Is.False, "its own check with its new box found the post its group had found all along");
+            Assert.That(thrown.LastWakeReason, Is.EqualTo(WakeReason.Contact));
+            Assert.That(row[0].IsSleeping, Is.True);
+        }
+
+        [UnityTest]
+        public IEnumerator TheGroundOfASleeperLeavingRightAfterItsGroupSplitWakesIt()
+        {
+            var row = new List<Softbody>();
+            Posts(60, 2f, 18f);
+            m_Scene.Ground(Vector3.zero, 2f);
+            var ground = m_Scene.Ground(new Vector3(20f, 0f, 0f), 2f); // the second cube's only collider
+            row.Add(m_Scene.Cube(new Vector3(0f, 0.3f, 0f), 0.5f, 0.125f, 1e-6f, Settings()));
+            row.Add(m_Scene.Cube(new Vector3(20f, 0.3f, 0f), 0.5f, 0.125f, 1e-6f, Settings()));
+            for (int i = 0; i < 500 && SoftbodyWorld.LastSleeperGroups < 2; i++) yield return new WaitForFixedUpdate();
+            Assert.That(SoftbodyWorld.LastSleeperGroups, Is.EqualTo(2), "both asleep in one group, which found the posts and split");
+            Assert.That(row.TrueForAll(b => b.IsSleeping), Is.True);
+            ground.enabled = false; // before the new group's first query, which finds nothing near that cube
+            yield return new WaitForFixedUpdate();
+            Assert.That(row[1].IsSleeping, Is.False, "the cube whose ground went woke");
+            Assert.That(row[1].LastWakeReason, Is.EqualTo(WakeReason.Contact));
+            Assert.That(row[0].IsSleeping, Is.True);
+        }
+
+        /// <summary><paramref name="count"/> thin posts from x = <paramref name="from"/> to <paramref name="to"/> on the ground, in no cube's range.</summary>
+        void Posts(int count, float from, float to)
+        {
+            for (int i = 0; i < count; i++)
+            {
+                var post = m_Scene.Track(new GameObject("post " + i));
+                post.transform.position = new Vector3(from + (to - from) * i / (count - 1), 0.5f, 0f);
+                post.AddComponent<BoxCollider>().size = new Vector3(0.1f, 1f, 0.1f);
+            }
+        }
+
+        [UnityTest]
+        public IEnumerator SleepersFarApartWithCollidersBetweenSplitIntoGroupsOfTheirOwn()
+        {
+            var row = new List<Softbody>();
+            Posts(60, 2f, 18f); // on the 20 m between the two cubes
+            yield return RowAsleep(row, 2, 20f);
+            yield return SoftbodyScene.FixedSteps(5);
+            Assert.That(SoftbodyWorld.LastSleeperGroups, Is.EqualTo(2), "one group would query the 60 posts every step");
+            Assert.That(SoftbodyWorld.LastSleeperQueries, Is.EqualTo(2), "one query each, as without groups");
+            Assert.That(row.TrueForAll(b => b.IsSleeping), Is.True);
+        }
+    }
+}
