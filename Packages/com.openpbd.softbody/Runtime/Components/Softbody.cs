@@ -510,6 +510,7 @@ namespace OpenPbd.Components
             m_Simulation.StickBroken -= OnStickBroken;
             m_Simulation.Dispose();
             m_Simulation = null;
+            SoftbodyWorld.ForgetSleeper(m_Scene);
             m_Scene = null;
             m_Springs = null;
             m_SelfCollision = null;

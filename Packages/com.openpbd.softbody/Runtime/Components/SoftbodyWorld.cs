@@ -96,6 +96,7 @@ namespace OpenPbd.Components
             s_Bodies.Remove(body);
             body.Registered = false;
             SleepChanged(body);
+            ForgetSleeper(body.SceneColliders);
             if (s_Bodies.Count > 0) return;
             s_LastFixedTime = double.NaN;
             s_LastFrame = -1;
@@ -109,8 +110,21 @@ namespace OpenPbd.Components
         /// A sleeping body's scene check: skipped while this step's query of its group of nearby sleepers shows nothing near
         /// it changed, its own <see cref="SceneColliders.SceneChanged"/> otherwise (and outside <see cref="Step"/>).
         /// </summary>
-        internal static bool SleeperSceneChanged(Softbody body, float dt) =>
-            s_Sleepers[(int)body.settings.updateMode].SceneChanged(body.SceneColliders, body.Simulation.System, dt);
+        internal static bool SleeperSceneChanged(Softbody body, float dt)
+        {
+            var sleepers = Sleepers(body.settings.updateMode);
+            return sleepers != null ? sleepers.SceneChanged(body.SceneColliders, body.Simulation.System, dt) : body.SceneColliders.SceneChanged(body.Simulation.System, dt);
+        }
+
+        /// <summary>A body left or was released: its sleeper groups forget its scene check (null: nothing).</summary>
+        internal static void ForgetSleeper(SceneColliders scene)
+        {
+            if (scene == null) return;
+            foreach (var sleepers in s_Sleepers) sleepers.Remove(scene);
+        }
+
+        static SleeperGroups Sleepers(SoftbodyUpdateMode mode) =>
+            mode == SoftbodyUpdateMode.FixedUpdate ? s_Sleepers[0] : mode == SoftbodyUpdateMode.Update ? s_Sleepers[1] : null;
 
         /// <summary>A body's FixedUpdate or Update: the first call of the fixed step (frame) steps every body of its update mode.</summary>
         internal static void StepDue(Softbody caller, float dt)
@@ -137,23 +151,27 @@ namespace OpenPbd.Components
         /// <summary>
         /// Steps every enabled body whose update mode is <paramref name="mode"/> by <paramref name="dt"/> seconds, together
         /// (see the class summary). The component calls it; call it yourself only with the bodies' update method not
-        /// running. Does nothing for dt &lt;= 0.
+        /// running. Does nothing for dt &lt;= 0; throws for an infinite dt or a mode that is not a SoftbodyUpdateMode.
         /// </summary>
         public static void Step(SoftbodyUpdateMode mode, float dt)
         {
             LastSteppedBodies = 0;
             if (!(dt > 0f)) return;
             if (float.IsPositiveInfinity(dt)) throw new System.ArgumentException($"SoftbodyWorld: dt must be finite, got {dt}", nameof(dt));
+            var sleepers = Sleepers(mode) ?? throw new System.ArgumentOutOfRangeException(nameof(mode), mode, "SoftbodyWorld: not a SoftbodyUpdateMode");
             s_Snapshot.Clear();
             s_Snapshot.AddRange(s_Bodies); // a rebuild's events may enable or disable bodies
             s_Due.Clear();
             s_Members.Clear();
-            var sleepers = s_Sleepers[(int)mode];
             sleepers.BeginStep();
             foreach (var body in s_Snapshot)
-                if (body != null && body.isActiveAndEnabled && body.settings.updateMode == mode && body.IsSleeping && body.IsBuilt)
-                    sleepers.Add(body.SceneColliders, body.Simulation.System, dt);
-            sleepers.Query();
+            {
+                if (body == null || !body.isActiveAndEnabled || body.settings.updateMode != mode || !body.IsSleeping || !body.IsBuilt) continue;
+                try { sleepers.Add(body.SceneColliders, body.Simulation.System, dt); }
+                catch (System.Exception e) { Debug.LogException(e, body); } // not in a group: it checks alone
+            }
+            try { sleepers.Query(); }
+            catch (System.Exception e) { Debug.LogException(e); } // the sleepers not yet answered check alone
             foreach (var body in s_Snapshot)
             {
                 if (body == null || !body.isActiveAndEnabled || body.settings.updateMode != mode) continue;

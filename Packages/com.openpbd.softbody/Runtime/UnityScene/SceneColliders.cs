@@ -46,7 +46,7 @@ namespace OpenPbd.UnityScene
         CollisionSettings m_Settings;
         readonly ColliderShape[] m_Fixed;
         float3 m_BoxLo, m_BoxHi;             // the last swept box (SweepBox)
-        float m_SleepBoxDt = float.NaN;      // the dt of the box SceneChanged computed, NaN after a frame or ForgetSleepBox
+        float m_SleepBoxDt = float.NaN;      // the longest dt SceneChanged swept its box over, NaN after a frame or ForgetSleepBox
 
         /// <param name="settings">The collision settings (radius, margin, two-way coupling).</param>
         /// <param name="fixedColliders">Colliders the graph itself brought (world space), always present.</param>
@@ -271,16 +271,18 @@ namespace OpenPbd.UnityScene
             return QueryBox(system.Origin, out centre, out halfExtents);
         }
 
+        /// <summary>A sleeping body's particles do not move: its box is swept over the longest dt asked for since its last frame.</summary>
         void EnsureSleepBox(VerletParticleSystem system, float frameDt)
         {
-            if (frameDt == m_SleepBoxDt) return; // a sleeping body's particles do not move: its swept box is computed once per dt
+            if (frameDt <= m_SleepBoxDt) return; // the box of a longer dt holds this one's (false while NaN)
             SweepBox(system, frameDt);
             m_SleepBoxDt = frameDt;
         }
 
         /// <summary>
         /// For a sleeping body (which runs no frame): whether the scene around it changed since its last frame. True when a
-        /// collider came into range (its bounds grown by how far it can move in <paramref name="frameDt"/>) or left it, was
+        /// collider came into range (the particles' bounds swept over <paramref name="frameDt"/>, or over the longest dt
+        /// asked for since the last frame, grown by margin and radius) or left it, was
         /// enabled or disabled, when one in range was moved or turned (its transform differs, exactly, from the last
         /// frame's), or belongs to a dynamic Rigidbody that moves. Main-thread queries only (one OverlapBox); no job.
         /// </summary>

@@ -8,17 +8,24 @@ namespace OpenPbd.UnityScene
     /// The sleeping bodies' scene checks with one OverlapBox per group of nearby sleepers instead of one each. A group's
     /// query box holds its members' own query boxes (<see cref="SceneColliders.SleepQueryBox"/>) and its layer mask theirs,
     /// so every collider one of them would find is among what the group finds. Each step the group compares what it finds
-    /// with what it found the step before: a collider that came, went, or whose transform, bounds or layer changed, and
-    /// one on a moving dynamic Rigidbody, is a change, and a member whose own box meets that collider's bounds, then or now,
-    /// runs its own exact check (<see cref="SceneColliders.SceneChanged"/>), as does one that joined with a new box, until
-    /// that check finds nothing changed. A member no change reaches keeps its last check's answer: its colliders and their
-    /// transforms are what they were, so it is still asleep without a query of its own.
+    /// with what it found the step before: a collider that came, went, or whose transform, parent, bounds or layer changed,
+    /// and one on a moving dynamic Rigidbody, is a change, and a member whose own box meets that collider's bounds, then or
+    /// now, runs its own exact check (<see cref="SceneColliders.SceneChanged"/>) at once, as does one that joined or whose
+    /// box changed. Those checks run right after the group's query, before any body's step or event handler, so what each
+    /// one found and what the group found are the same scene; the answers are kept for the bodies' wake checks. A member no
+    /// change reaches keeps its last check's answer: every change since the group's last query is in the comparison, so
+    /// its colliders and their transforms are what they were at its last check (or at a frame it ran since, stepped alone,
+    /// which saw the scene after that query), and it is still asleep without a query of its own.
     /// <para>
     /// A group whose query finds many more colliders than its members had in range (sleepers far apart with the scene
-    /// between them) has its members check alone that step and splits in two along its box's longest axis, so that a
-    /// sparse scene comes back to about one query a sleeper, as without groups. A sleeper joins the group nearest to it,
-    /// whose box grows to hold it; a group's box is fitted to its members again when one leaves. Not seen: a change of a collider's shape that keeps its transform
-    /// and bounds (a MeshCollider given another mesh of the same bounds) bringing it into a member's box.
+    /// between them) has its members check alone that step and splits in two along its box's longest axis; a group of one
+    /// that still finds too many (a body among its own child colliders, which its own check leaves out) stops querying
+    /// and its member checks alone each step, until the group changes. So a sparse scene comes back to about one query a
+    /// sleeper, as without groups. A sleeper joins the group nearest to it, whose box grows to hold it; a group's box is
+    /// fitted to its members again when one leaves; groups do not merge. Not seen: a change of a collider's shape that
+    /// keeps its transform and bounds (a MeshCollider given another mesh of the same bounds, terrain heights edited within
+    /// its bounds), and a collider entering or leaving a sleeper's own hierarchy by a reparenting above its own parent,
+    /// coming into that sleeper's range.
     /// </para>
     /// Main thread, no job; nothing is allocated once the groups and buffers have grown.
     /// </summary>
@@ -28,24 +35,29 @@ namespace OpenPbd.UnityScene
         struct Seen
         {
             public Collider Collider;
+            public Transform Parent;
             public Vector3 Position;
             public Quaternion Rotation;
             public Bounds Bounds;
             public int Layer;
 
             public bool SameAs(in Seen other) =>
-                Position.Equals(other.Position) && Rotation.Equals(other.Rotation) && Bounds.center.Equals(other.Bounds.center) &&
-                Bounds.extents.Equals(other.Bounds.extents) && Layer == other.Layer;
+                ReferenceEquals(Parent, other.Parent) && Position.Equals(other.Position) && Rotation.Equals(other.Rotation) &&
+                Bounds.center.Equals(other.Bounds.center) && Bounds.extents.Equals(other.Bounds.extents) && Layer == other.Layer;
         }
 
         sealed class Member
         {
             public SceneColliders Scene;
+            public VerletParticleSystem System;
+            public float FrameDt;
             public Bounds Box;
             public int Mask;
             public Group Group;
             public int Stamp;
-            public bool Pending; // a change reached it (or it joined) since its own check last found nothing
+            public bool Joined;   // joined a group since its last own check
+            public bool Changed;  // its answer: its own check found a change (it wakes)
+            public int Answered;  // the step Changed is the answer of
         }
 
         sealed class Group
@@ -54,6 +66,7 @@ namespace OpenPbd.UnityScene
             public Bounds Box;
             public int Mask;
             public bool Fitted;                               // Box and Mask hold exactly the members'
+            public bool Alone;                                // a group of one that found too much: its member checks alone
             public List<Seen> Found = new List<Seen>();       // what the last query found
             public bool FoundValid;                           // false: the last query was cut short, or none yet
             public List<Seen> Scratch = new List<Seen>();
@@ -70,7 +83,7 @@ namespace OpenPbd.UnityScene
         int m_Stamp;
         bool m_Open;
 
-        /// <summary>Queries the last <see cref="Query"/> made: one per group, plus one per member that had to check alone.</summary>
+        /// <summary>Queries the last <see cref="Query"/> made: one per group that queried, plus one per member that checked alone.</summary>
         public int LastQueries { get; private set; }
 
         /// <summary>Groups after the last <see cref="Query"/>.</summary>
@@ -92,59 +105,61 @@ namespace OpenPbd.UnityScene
             int mask = scene.LayerMask;
             if (m_Members.TryGetValue(scene, out var member))
             {
-                if (member.Box.center.Equals(box.center) && member.Box.extents.Equals(box.extents) && member.Mask == mask)
-                {
-                    member.Stamp = m_Stamp;
-                    return;
-                }
-                Leave(member); // another box (dt, origin) or mask: placed again
+                bool same = member.Box.center.Equals(box.center) && member.Box.extents.Equals(box.extents) && member.Mask == mask;
+                if (!same) Leave(member); // another box (a longer dt, a frame, the origin) or mask: placed again
+                member.System = system;
+                member.FrameDt = frameDt;
+                member.Stamp = m_Stamp;
+                if (same) return;
             }
             else
             {
                 member = m_FreeMembers.Count > 0 ? m_FreeMembers.Pop() : new Member();
                 member.Scene = scene;
+                member.System = system;
+                member.FrameDt = frameDt;
+                member.Stamp = m_Stamp;
                 m_Members.Add(scene, member);
             }
             member.Box = box;
             member.Mask = mask;
-            member.Stamp = m_Stamp;
             Join(member, Nearest(box));
         }
 
         /// <summary>
-        /// Drops the bodies not added this step (woken, disabled, destroyed), queries each group once and marks the members
-        /// a change reached. After it, <see cref="SceneChanged"/> answers for each member until <see cref="EndStep"/>.
+        /// Drops the bodies not added this step (woken, disabled, destroyed), queries each group once and runs the own check of
+        /// each member a change reached. After it, <see cref="SceneChanged"/> answers for each member until <see cref="EndStep"/>.
         /// </summary>
         public void Query()
         {
             m_Gone.Clear();
             foreach (var pair in m_Members) if (pair.Value.Stamp != m_Stamp) m_Gone.Add(pair.Key);
-            foreach (var scene in m_Gone)
-            {
-                var member = m_Members[scene];
-                m_Members.Remove(scene);
-                Leave(member);
-                member.Scene = null;
-                m_FreeMembers.Push(member);
-            }
+            foreach (var scene in m_Gone) Remove(scene);
+            m_Open = true; // before the checks: a failure among them leaves the rest to their own checks
             for (int g = m_Groups.Count - 1; g >= 0; g--) // splits append: each new group queries from the next step
                 QueryGroup(m_Groups[g]);
-            m_Open = true;
+        }
+
+        /// <summary>Forgets <paramref name="scene"/>'s body (disabled or destroyed).</summary>
+        public void Remove(SceneColliders scene)
+        {
+            if (!m_Members.TryGetValue(scene, out var member)) return;
+            m_Members.Remove(scene);
+            Leave(member);
+            member.Scene = null;
+            member.System = null;
+            m_FreeMembers.Push(member);
         }
 
         /// <summary>
-        /// The sleeper's scene check (<see cref="SceneColliders.SceneChanged"/>) in this step: false without a query of its own
-        /// while no change reached it since its own check last found nothing; otherwise its own check, whose "nothing
-        /// changed" clears what reached it. Outside a step, and for a body not added, its own check.
+        /// The sleeper's scene check (<see cref="SceneColliders.SceneChanged"/>) in this step: the answer of its own check in
+        /// <see cref="Query"/>, or false without one while no change reached it. Outside a step, and for a body not added (or
+        /// one whose group's query failed), its own check now.
         /// </summary>
         public bool SceneChanged(SceneColliders scene, VerletParticleSystem system, float frameDt)
         {
-            if (!m_Open || !m_Members.TryGetValue(scene, out var member) || member.Stamp != m_Stamp) return scene.SceneChanged(system, frameDt);
-            if (!member.Pending) return false;
-            LastQueries++;
-            bool changed = scene.SceneChanged(system, frameDt);
-            if (!changed) member.Pending = false;
-            return changed;
+            if (m_Open && m_Members.TryGetValue(scene, out var member) && member.Answered == m_Stamp) return member.Changed;
+            return scene.SceneChanged(system, frameDt);
         }
 
         /// <summary>Closes the step: <see cref="SceneChanged"/> is each body's own check until the next <see cref="Query"/>.</summary>
@@ -153,16 +168,20 @@ namespace OpenPbd.UnityScene
         /// <summary>Forgets every member and group (the scene's last body left).</summary>
         public void Clear()
         {
-            foreach (var member in m_Members.Values) { member.Scene = null; member.Group = null; m_FreeMembers.Push(member); }
-            m_Members.Clear();
-            foreach (var group in m_Groups) Release(group);
-            m_Groups.Clear();
+            m_Gone.Clear();
+            m_Gone.AddRange(m_Members.Keys);
+            foreach (var scene in m_Gone) Remove(scene);
             m_Open = false;
         }
 
         void QueryGroup(Group group)
         {
             if (!group.Fitted) Fit(group);
+            if (group.Alone)
+            {
+                CheckAlone(group.Members[0]);
+                return;
+            }
             int inRange = 0;
             foreach (var member in group.Members) inRange += member.Scene.Colliders.Count;
             int budget = 16 + 2 * inRange;
@@ -174,9 +193,10 @@ namespace OpenPbd.UnityScene
             {
                 // Far more than its members have in range: each checks alone this step, and the group splits for the next.
                 System.Array.Clear(m_Buffer, 0, n);
-                foreach (var member in group.Members) member.Pending = true;
                 group.FoundValid = false;
-                Split(group);
+                foreach (var member in group.Members) CheckAlone(member);
+                if (group.Members.Count == 1) group.Alone = true;
+                else Split(group);
                 return;
             }
             var now = group.Scratch;
@@ -186,14 +206,28 @@ namespace OpenPbd.UnityScene
                 var c = m_Buffer[i];
                 m_Buffer[i] = null;
                 var t = c.transform;
-                now.Add(new Seen { Collider = c, Position = t.position, Rotation = t.rotation, Bounds = c.bounds, Layer = c.gameObject.layer });
+                now.Add(new Seen { Collider = c, Parent = t.parent, Position = t.position, Rotation = t.rotation, Bounds = c.bounds, Layer = c.gameObject.layer });
             }
             Changes(group, now);
-            foreach (var member in group.Members)
-                if (!group.FoundValid || Reached(Hair(member.Box))) member.Pending = true;
+            bool valid = group.FoundValid;
             group.Scratch = group.Found;
             group.Found = now;
             group.FoundValid = true;
+            foreach (var member in group.Members)
+            {
+                if (!valid || member.Joined || member.Changed || Reached(Hair(member.Box))) CheckAlone(member);
+                else member.Answered = m_Stamp; // still its last check's answer: nothing changed
+            }
+        }
+
+        /// <summary>The member's own exact check, now; its answer is this step's.</summary>
+        void CheckAlone(Member member)
+        {
+            LastQueries++;
+            member.Changed = true; // should the check throw, the body checks again next step
+            member.Joined = false;
+            member.Changed = member.Scene.SceneChanged(member.System, member.FrameDt);
+            member.Answered = m_Stamp;
         }
 
         /// <summary>The bounds, then and now, of every collider that changed between the group's last query and <paramref name="now"/>, into m_Changed.</summary>
@@ -250,10 +284,11 @@ namespace OpenPbd.UnityScene
         void Join(Member member, Group group)
         {
             member.Group = group;
+            member.Joined = true;
             group.Members.Add(member);
+            group.Alone = false;
             if (group.Members.Count == 1) { group.Box = member.Box; group.Mask = member.Mask; }
             else { group.Box.Encapsulate(member.Box); group.Mask |= member.Mask; }
-            member.Pending = true;
         }
 
         void Leave(Member member)
@@ -263,18 +298,12 @@ namespace OpenPbd.UnityScene
             if (group == null) return;
             group.Members.Remove(member);
             group.Fitted = false;
+            group.Alone = false;
             if (group.Members.Count > 0) return;
             m_Groups.Remove(group);
-            Release(group);
-        }
-
-        void Release(Group group)
-        {
-            group.Members.Clear();
             group.Found.Clear();
             group.Scratch.Clear();
             group.FoundValid = false;
-            group.Fitted = false;
             m_FreeGroups.Push(group);
         }
 
@@ -294,7 +323,6 @@ namespace OpenPbd.UnityScene
         void Split(Group group)
         {
             var members = group.Members;
-            if (members.Count < 2) return;
             Vector3 size = group.Box.size;
             int axis = size.x >= size.y && size.x >= size.z ? 0 : size.y >= size.z ? 1 : 2;
             members.Sort(s_ByCentre[axis]);

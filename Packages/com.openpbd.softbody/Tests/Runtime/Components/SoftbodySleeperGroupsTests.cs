@@ -164,6 +164,109 @@ namespace OpenPbd.Tests.Components
         }
 
         [UnityTest]
+        public IEnumerator SleepersInUpdateModeWhoseDtChangesEveryFrameStillShareOneQuery()
+        {
+            var row = new List<Softbody>();
+            var settings = Settings();
+            settings.updateMode = SoftbodyUpdateMode.Update;
+            m_Scene.Ground(new Vector3(3f, 0f, 0f), 20f);
+            for (int k = 0; k < 5; k++) row.Add(m_Scene.Cube(new Vector3(1.5f * k, 0.3f, 0f), 0.5f, 0.125f, 1e-6f, settings));
+            for (int i = 0; i < 1000 && !row.TrueForAll(b => b.IsSleeping); i++)
+            {
+                Time.captureDeltaTime = i % 2 == 0 ? 0.02f : 0.015f; // the frame's dt alternates
+                yield return null;
+            }
+            Assert.That(row.TrueForAll(b => b.IsSleeping), Is.True, "the row came to rest and fell asleep");
+            for (int i = 0; i < 20; i++)
+            {
+                Time.captureDeltaTime = i % 3 == 0 ? 0.02f : i % 3 == 1 ? 0.015f : 0.0125f;
+                yield return null;
+                if (i >= 2) Assert.That(SoftbodyWorld.LastSleeperQueries, Is.EqualTo(1), $"frame {i}: a sleeper's box is swept over the longest dt so far, so a shorter one changes nothing");
+            }
+            Assert.That(row.TrueForAll(b => b.IsSleeping), Is.True);
+        }
+
+        [UnityTest]
+        public IEnumerator AColliderSwitchedByAnotherBodysHandlersDuringTheStepIsNotMissed()
+        {
+            // B fell asleep with the wall beside it disabled. A's FellAsleep handler enables the wall and changes A's settings,
+            // so that A wakes in the next step, and A's WokeUp handler disables the wall again: during that step, between the
+            // sleepers' query and B's own turn. Whatever B's group saw, B must never sleep on with the wall enabled beside it.
+            var row = new List<Softbody>();
+            var wall = WallBeside(1.5f).GetComponent<BoxCollider>();
+            wall.enabled = false;
+            yield return RowAsleep(row, 2);
+            Softbody a = row[0], b = row[1];
+            int slept = 0;
+            a.FellAsleep += body => { wall.enabled = true; if (slept++ < 2) a.settings.sleepSpeed *= 1.01f; };
+            a.WokeUp += (body, reason) => { if (reason == WakeReason.Settings) wall.enabled = false; };
+            for (int round = 0; round < 2; round++)
+            {
+                a.WakeUp();
+                a.Sleep();
+                Assert.That(wall.enabled, Is.True);
+                yield return new WaitForFixedUpdate();
+                Assert.That(a.LastWakeReason, Is.EqualTo(WakeReason.Settings), "A woke in the step, its handler switching the wall off");
+                Assert.That(!b.IsSleeping || !b.SceneColliders.SceneChanged(b.Simulation.System, SoftbodyScene.Step), Is.True,
+                    $"round {round}: B awake, or its own check finds nothing changed");
+            }
+            a.WakeUp();
+            a.Sleep(); // the third time A stays asleep, and the wall on
+            yield return SoftbodyScene.FixedSteps(2);
+            Assert.That(wall.enabled, Is.True);
+            Assert.That(!b.IsSleeping || !b.SceneColliders.SceneChanged(b.Simulation.System, SoftbodyScene.Step), Is.True, "B awake, or asleep with the wall in its baseline");
+        }
+
+        [UnityTest]
+        public IEnumerator AChildColliderDetachedFromASleeperWakesIt()
+        {
+            var row = new List<Softbody>();
+            var wall = WallBeside(1.5f);
+            yield return RowAsleep(row, 2);
+            wall.transform.SetParent(row[1].transform, true); // now its own: its check leaves it out
+            yield return new WaitForFixedUpdate();
+            yield return new WaitForFixedUpdate();
+            Assert.That(row[1].IsSleeping, Is.False, "woken: the wall left its range, as its own check sees it");
+            yield return UntilAllAsleep(row);
+            Assert.That(row[1].SceneColliders.Colliders.Count, Is.EqualTo(1), "asleep again with the ground alone in range");
+            wall.transform.SetParent(null, true); // detached where it stands: the same pose, bounds and layer
+            yield return new WaitForFixedUpdate();
+            Assert.That(row[1].IsSleeping, Is.False, "the detached wall came into its range");
+            Assert.That(row[1].LastWakeReason, Is.EqualTo(WakeReason.Contact));
+            Assert.That(row[0].IsSleeping, Is.True);
+        }
+
+        static IEnumerator UntilAllAsleep(List<Softbody> row)
+        {
+            for (int i = 0; i < 500 && !row.TrueForAll(b => b.IsSleeping); i++) yield return new WaitForFixedUpdate();
+            Assert.That(row.TrueForAll(b => b.IsSleeping), Is.True, "all asleep");
+            yield return new WaitForFixedUpdate();
+        }
+
+        [UnityTest]
+        public IEnumerator ALoneSleeperAmongItsOwnChildCollidersQueriesOnceAStep()
+        {
+            var row = new List<Softbody>();
+            yield return RowAsleep(row, 1);
+            for (int i = 0; i < 24; i++) // its own colliders, in reach of its box: its own check leaves them out
+            {
+                var child = m_Scene.Track(new GameObject("own " + i));
+                child.transform.SetParent(row[0].transform, false);
+                child.transform.localPosition = new Vector3(-0.12f + 0.01f * i, 0f, 0f); // inside the cube
+                child.AddComponent<SphereCollider>().radius = 0.01f;
+            }
+            yield return SoftbodyScene.FixedSteps(5);
+            Assert.That(row[0].IsSleeping, Is.True);
+            Assert.That(SoftbodyWorld.LastSleeperQueries, Is.EqualTo(1), "its own query alone: its group finds more than it has in range, every step");
+        }
+
+        [Test]
+        public void SteppingAModeThatIsNotOneThrows()
+        {
+            Assert.Throws<System.ArgumentOutOfRangeException>(() => SoftbodyWorld.Step((SoftbodyUpdateMode)7, 0.02f));
+        }
+
+        [UnityTest]
         public IEnumerator ASleeperThrownAtAColliderItsGroupAlreadyFoundSeesIt()
         {
             var row = new List<Softbody>();
