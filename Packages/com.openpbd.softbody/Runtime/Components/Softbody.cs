@@ -291,6 +291,7 @@ namespace OpenPbd.Components
         void FallAsleep()
         {
             m_Scene.ForgetSleepBox();
+            SoftbodyWorld.ForgetSleeper(m_Scene); // its frames since its group's last check are new to the group: it joins again
             m_SleepSettings = settings;
             m_SleepGravity = Physics.gravity;
             m_SleepPosition = transform.position;

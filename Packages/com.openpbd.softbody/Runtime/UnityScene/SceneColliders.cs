@@ -274,6 +274,8 @@ namespace OpenPbd.UnityScene
         /// <summary>A sleeping body's particles do not move: its box is swept over the longest dt asked for since its last frame.</summary>
         void EnsureSleepBox(VerletParticleSystem system, float frameDt)
         {
+            Check.NonNegative(frameDt, nameof(frameDt));
+            Check.Finite(frameDt, nameof(frameDt));
             if (frameDt <= m_SleepBoxDt) return; // the box of a longer dt holds this one's (false while NaN)
             SweepBox(system, frameDt);
             m_SleepBoxDt = frameDt;
@@ -284,7 +286,8 @@ namespace OpenPbd.UnityScene
         /// collider came into range (the particles' bounds swept over <paramref name="frameDt"/>, or over the longest dt
         /// asked for since the last frame, grown by margin and radius) or left it, was
         /// enabled or disabled, when one in range was moved or turned (its transform differs, exactly, from the last
-        /// frame's), or belongs to a dynamic Rigidbody that moves. Main-thread queries only (one OverlapBox); no job.
+        /// frame's), or belongs to a dynamic Rigidbody that moves. Main-thread queries only (one OverlapBox); no job. Throws
+        /// for a negative or infinite <paramref name="frameDt"/>.
         /// </summary>
         public bool SceneChanged(VerletParticleSystem system, float frameDt)
         {

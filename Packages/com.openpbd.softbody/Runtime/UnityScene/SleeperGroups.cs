@@ -14,15 +14,17 @@ namespace OpenPbd.UnityScene
     /// box changed. Those checks run right after the group's query, before any body's step or event handler, so what each
     /// one found and what the group found are the same scene; the answers are kept for the bodies' wake checks. A member no
     /// change reaches keeps its last check's answer: every change since the group's last query is in the comparison, so
-    /// its colliders and their transforms are what they were at its last check (or at a frame it ran since, stepped alone,
-    /// which saw the scene after that query), and it is still asleep without a query of its own.
+    /// its colliders and their transforms are what they were at its last check, and it is still asleep without a query of
+    /// its own. A body that wakes leaves its group (when it falls asleep again, or at the next query), so a frame it ran
+    /// since is never taken for what the group saw.
     /// <para>
     /// A group whose query finds many more colliders than its members had in range (sleepers far apart with the scene
     /// between them) has its members check alone that step and splits in two along its box's longest axis; a group of one
     /// that still finds too many (a body among its own child colliders, which its own check leaves out) stops querying
     /// and its member checks alone each step, until the group changes. So a sparse scene comes back to about one query a
-    /// sleeper, as without groups. A sleeper joins the group nearest to it, whose box grows to hold it; a group's box is
-    /// fitted to its members again when one leaves; groups do not merge. Not seen: a change of a collider's shape that
+    /// sleeper, as without groups. A sleeper joins the group nearest to it if that one is within twice its size, whose box
+    /// grows to hold it, and starts a group otherwise; a group's box is fitted to its members again when one leaves;
+    /// groups do not merge. Not seen: a change of a collider's shape that
     /// keeps its transform and bounds (a MeshCollider given another mesh of the same bounds, terrain heights edited within
     /// its bounds), and a collider entering or leaving a sleeper's own hierarchy by a reparenting above its own parent,
     /// coming into that sleeper's range.
@@ -212,12 +214,13 @@ namespace OpenPbd.UnityScene
             bool valid = group.FoundValid;
             group.Scratch = group.Found;
             group.Found = now;
-            group.FoundValid = true;
+            group.FoundValid = false; // until every member the changes reached has checked: a check that throws leaves the rest to the next step
             foreach (var member in group.Members)
             {
                 if (!valid || member.Joined || member.Changed || Reached(Hair(member.Box))) CheckAlone(member);
                 else member.Answered = m_Stamp; // still its last check's answer: nothing changed
             }
+            group.FoundValid = true;
         }
 
         /// <summary>The member's own exact check, now; its answer is this step's.</summary>
@@ -259,7 +262,10 @@ namespace OpenPbd.UnityScene
             return false;
         }
 
-        /// <summary>The group whose box is closest to <paramref name="box"/> (the first one it meets), or a new one when there is none.</summary>
+        /// <summary>
+        /// The group whose box is closest to <paramref name="box"/> (the first one it meets), if it is no farther than twice
+        /// the box's size; otherwise a new one, so that a far sleeper does not stretch a group across the scene between.
+        /// </summary>
         Group Nearest(Bounds box)
         {
             Group best = null;
@@ -269,12 +275,15 @@ namespace OpenPbd.UnityScene
                 float gap = Gap(group.Box, box);
                 if (gap < bestGap) { best = group; bestGap = gap; }
             }
-            if (best != null) return best;
+            Vector3 size = box.size;
+            float reach = 2f * Mathf.Max(size.x, Mathf.Max(size.y, size.z));
+            if (best != null && bestGap <= reach * reach) return best; // Gap is squared
             best = m_FreeGroups.Count > 0 ? m_FreeGroups.Pop() : new Group();
             m_Groups.Add(best);
             return best;
         }
 
+        /// <summary>The squared distance between two boxes (0 when they meet).</summary>
         static float Gap(Bounds a, Bounds b)
         {
             Vector3 d = Vector3.Max(Vector3.zero, Vector3.Max(a.min - b.max, b.min - a.max));

@@ -135,7 +135,8 @@ namespace OpenPbd.Tests.Components
             }
             yield return RowAsleep(row, 8);
             int woken = 0, shared = 0, alone = 0;
-            for (int step = 0; step < 150; step++)
+            foreach (var b in row) b.WokeUp += (body, reason) => { if (reason == WakeReason.Contact) woken++; };
+            for (int step = 0; step < 300; step++)
             {
                 // Now and then a post moves (a little, or anywhere near the row), turns, leaves, comes back or changes layer.
                 var post = posts[random.Next(posts.Count)];
@@ -143,23 +144,27 @@ namespace OpenPbd.Tests.Components
                 switch (random.Next(8))
                 {
                     case 0: post.transform.position += new Vector3(0f, 0f, (float)random.NextDouble() * 0.1f - 0.05f); break;
-                    case 1: post.transform.position = new Vector3((float)random.NextDouble() * 12f - 0.75f, 0.5f, 0.2f + (float)random.NextDouble() * 0.8f); break;
-                    case 2: post.transform.rotation = Quaternion.Euler(0f, random.Next(90), 0f); break;
-                    case 3: collider.enabled = !collider.enabled; break;
-                    case 4: post.layer = post.layer == 0 ? 2 : 0; break;
+                    case 1:
+                    case 2: // beside a random cube, in its range or just out of it
+                        float x = 1.5f * random.Next(row.Count) + (float)random.NextDouble() * 0.9f - 0.45f;
+                        post.transform.position = new Vector3(x, 0.5f, 0.2f + (float)random.NextDouble() * 0.4f);
+                        break;
+                    case 3: post.transform.rotation = Quaternion.Euler(0f, random.Next(90), 0f); break;
+                    case 4: collider.enabled = !collider.enabled; break;
+                    case 5: post.layer = post.layer == 0 ? 2 : 0; break;
                 }
                 yield return new WaitForFixedUpdate();
                 for (int k = 0; k < row.Count; k++)
                 {
                     var body = row[k];
-                    if (!body.IsSleeping) { woken++; continue; }
+                    if (!body.IsSleeping) continue;
                     alone++;
                     Assert.That(body.SceneColliders.SceneChanged(body.Simulation.System, SoftbodyScene.Step), Is.False,
                         $"step {step}: cube {k} sleeps on, so its own exact check finds nothing changed");
                 }
                 shared += SoftbodyWorld.LastSleeperQueries;
             }
-            Assert.That(woken, Is.GreaterThan(0), "some changes reached a sleeper");
+            Assert.That(woken, Is.GreaterThanOrEqualTo(5), "changes reached sleepers and woke them, several times");
             Assert.That(shared, Is.LessThan(alone / 2), "and the sleepers shared their queries");
         }
 
@@ -207,6 +212,11 @@ namespace OpenPbd.Tests.Components
                 Assert.That(wall.enabled, Is.True);
                 yield return new WaitForFixedUpdate();
                 Assert.That(a.LastWakeReason, Is.EqualTo(WakeReason.Settings), "A woke in the step, its handler switching the wall off");
+                if (round == 0)
+                {
+                    Assert.That(b.IsSleeping, Is.False, "B's check ran with its group's query, when the wall was on beside it");
+                    Assert.That(b.LastWakeReason, Is.EqualTo(WakeReason.Contact));
+                }
                 Assert.That(!b.IsSleeping || !b.SceneColliders.SceneChanged(b.Simulation.System, SoftbodyScene.Step), Is.True,
                     $"round {round}: B awake, or its own check finds nothing changed");
             }
@@ -218,13 +228,44 @@ namespace OpenPbd.Tests.Components
         }
 
         [UnityTest]
+        public IEnumerator APinnedSleeperWokenAndAsleepAgainWithinAStepChecksAgainstTheSceneItSawAwake()
+        {
+            // Every particle of B pinned: woken and stepped, it falls asleep again with its box bit for bit the same. Its
+            // WokeUp handler moves the wall beside it before its frame and its FellAsleep handler moves it back after:
+            // its last frame saw the wall elsewhere, so its own check must run again, and wake it.
+            var row = new List<Softbody>();
+            var wall = WallBeside(1.5f);
+            yield return RowAsleep(row, 2);
+            Softbody b = row[1];
+            b.WakeUp();
+            for (int i = 0; i < b.ParticleCount; i++) b.Pin(i);
+            b.settings.sleepTime = 0f;
+            b.Sleep();
+            yield return SoftbodyScene.FixedSteps(3);
+            Assert.That(b.IsSleeping, Is.True, "pinned, asleep after its first step");
+            var box = b.WorldBounds;
+            Vector3 at = wall.transform.position;
+            bool moved = false;
+            b.WokeUp += (body, reason) => { if (!moved) wall.transform.position = at + new Vector3(0.01f, 0f, 0f); };
+            b.FellAsleep += body => { if (!moved) { moved = true; wall.transform.position = at; } };
+            b.settings.gravityScale *= 0.5f; // wakes it at the next step, in its BeginStep
+            yield return new WaitForFixedUpdate();
+            Assert.That(moved, Is.True, "woken, stepped with the wall moved, asleep again with it back");
+            Assert.That(b.IsSleeping, Is.True);
+            Assert.That(b.WorldBounds.Min, Is.EqualTo(box.Min), "the same box");
+            int frame = b.Simulation.Frame;
+            yield return new WaitForFixedUpdate();
+            Assert.That(b.LastWakeReason, Is.EqualTo(WakeReason.Contact), "its own check saw the wall moved since its frame");
+            Assert.That(b.Simulation.Frame, Is.EqualTo(frame + 1), "and it stepped (asleep again after, with sleepTime 0)");
+        }
+
+        [UnityTest]
         public IEnumerator AChildColliderDetachedFromASleeperWakesIt()
         {
             var row = new List<Softbody>();
             var wall = WallBeside(1.5f);
             yield return RowAsleep(row, 2);
             wall.transform.SetParent(row[1].transform, true); // now its own: its check leaves it out
-            yield return new WaitForFixedUpdate();
             yield return new WaitForFixedUpdate();
             Assert.That(row[1].IsSleeping, Is.False, "woken: the wall left its range, as its own check sees it");
             yield return UntilAllAsleep(row);
@@ -284,46 +325,76 @@ namespace OpenPbd.Tests.Components
             Assert.That(row[0].IsSleeping, Is.True);
         }
 
+        /// <summary>
+        /// Eight cubes 1.1 m apart along x, each on a ground of its own, with five thin posts in each gap, in no cube's range:
+        /// one group finds 35 posts where its members have 8 colliders in range, so it splits in halves of four.
+        /// </summary>
+        IEnumerator PostedRowAsleep(List<Softbody> row, List<BoxCollider> grounds)
+        {
+            for (int k = 0; k < 8; k++)
+            {
+                grounds.Add(m_Scene.Ground(new Vector3(1.1f * k, 0f, 0f), 0.9f));
+                row.Add(m_Scene.Cube(new Vector3(1.1f * k, 0.3f, 0f), 0.5f, 0.125f, 1e-6f, Settings()));
+                if (k == 0) continue;
+                for (int i = 0; i < 5; i++)
+                {
+                    var post = m_Scene.Track(new GameObject("post"));
+                    post.transform.position = new Vector3(1.1f * k - 0.55f, 0.5f, -0.2f + 0.1f * i);
+                    post.AddComponent<BoxCollider>().size = new Vector3(0.05f, 1f, 0.05f);
+                }
+            }
+            for (int i = 0; i < 500 && SoftbodyWorld.LastSleeperGroups < 2; i++) yield return new WaitForFixedUpdate();
+            Assert.That(SoftbodyWorld.LastSleeperGroups, Is.EqualTo(2), "the row's group found the posts and split");
+            Assert.That(row.TrueForAll(b => b.IsSleeping), Is.True);
+        }
+
+        [UnityTest]
+        public IEnumerator SleepersWithCollidersBetweenThemSplitTheirGroupAndShareHalves()
+        {
+            var row = new List<Softbody>();
+            yield return PostedRowAsleep(row, new List<BoxCollider>());
+            yield return SoftbodyScene.FixedSteps(3);
+            Assert.That(SoftbodyWorld.LastSleeperGroups, Is.EqualTo(2));
+            Assert.That(SoftbodyWorld.LastSleeperQueries, Is.EqualTo(2), "one query per half (15 posts and 4 grounds each), where alone would be 8");
+            Assert.That(row.TrueForAll(b => b.IsSleeping), Is.True);
+        }
+
         [UnityTest]
         public IEnumerator TheGroundOfASleeperLeavingRightAfterItsGroupSplitWakesIt()
         {
             var row = new List<Softbody>();
-            Posts(60, 2f, 18f);
-            m_Scene.Ground(Vector3.zero, 2f);
-            var ground = m_Scene.Ground(new Vector3(20f, 0f, 0f), 2f); // the second cube's only collider
-            row.Add(m_Scene.Cube(new Vector3(0f, 0.3f, 0f), 0.5f, 0.125f, 1e-6f, Settings()));
-            row.Add(m_Scene.Cube(new Vector3(20f, 0.3f, 0f), 0.5f, 0.125f, 1e-6f, Settings()));
-            for (int i = 0; i < 500 && SoftbodyWorld.LastSleeperGroups < 2; i++) yield return new WaitForFixedUpdate();
-            Assert.That(SoftbodyWorld.LastSleeperGroups, Is.EqualTo(2), "both asleep in one group, which found the posts and split");
-            Assert.That(row.TrueForAll(b => b.IsSleeping), Is.True);
-            ground.enabled = false; // before the new group's first query, which finds nothing near that cube
+            var grounds = new List<BoxCollider>();
+            yield return PostedRowAsleep(row, grounds);
+            grounds[7].enabled = false; // before the new half's first query, which finds nothing left near that cube
             yield return new WaitForFixedUpdate();
-            Assert.That(row[1].IsSleeping, Is.False, "the cube whose ground went woke");
-            Assert.That(row[1].LastWakeReason, Is.EqualTo(WakeReason.Contact));
-            Assert.That(row[0].IsSleeping, Is.True);
-        }
-
-        /// <summary><paramref name="count"/> thin posts from x = <paramref name="from"/> to <paramref name="to"/> on the ground, in no cube's range.</summary>
-        void Posts(int count, float from, float to)
-        {
-            for (int i = 0; i < count; i++)
-            {
-                var post = m_Scene.Track(new GameObject("post " + i));
-                post.transform.position = new Vector3(from + (to - from) * i / (count - 1), 0.5f, 0f);
-                post.AddComponent<BoxCollider>().size = new Vector3(0.1f, 1f, 0.1f);
-            }
+            Assert.That(row[7].IsSleeping, Is.False, "the cube whose ground went woke");
+            Assert.That(row[7].LastWakeReason, Is.EqualTo(WakeReason.Contact));
+            for (int k = 0; k < 7; k++) Assert.That(row[k].IsSleeping, Is.True, $"cube {k}");
         }
 
         [UnityTest]
-        public IEnumerator SleepersFarApartWithCollidersBetweenSplitIntoGroupsOfTheirOwn()
+        public IEnumerator SleepersFarApartStartGroupsOfTheirOwn()
         {
             var row = new List<Softbody>();
-            Posts(60, 2f, 18f); // on the 20 m between the two cubes
-            yield return RowAsleep(row, 2, 20f);
-            yield return SoftbodyScene.FixedSteps(5);
-            Assert.That(SoftbodyWorld.LastSleeperGroups, Is.EqualTo(2), "one group would query the 60 posts every step");
-            Assert.That(SoftbodyWorld.LastSleeperQueries, Is.EqualTo(2), "one query each, as without groups");
+            m_Scene.Ground(Vector3.zero, 2f);
+            m_Scene.Ground(new Vector3(20f, 0f, 0f), 2f);
+            for (int i = 0; i < 60; i++) // the 20 m between them full of posts, in neither one's range
+            {
+                var post = m_Scene.Track(new GameObject("post " + i));
+                post.transform.position = new Vector3(2f + 16f * i / 59f, 0.5f, 0f);
+                post.AddComponent<BoxCollider>().size = new Vector3(0.1f, 1f, 0.1f);
+            }
+            row.Add(m_Scene.Cube(new Vector3(0f, 0.3f, 0f), 0.5f, 0.125f, 1e-6f, Settings()));
+            row.Add(m_Scene.Cube(new Vector3(20f, 0.3f, 0f), 0.5f, 0.125f, 1e-6f, Settings()));
+            for (int i = 0; i < 500 && !row.TrueForAll(b => b.IsSleeping); i++) yield return new WaitForFixedUpdate();
             Assert.That(row.TrueForAll(b => b.IsSleeping), Is.True);
+            for (int i = 0; i < 5; i++)
+            {
+                yield return new WaitForFixedUpdate();
+                Assert.That(SoftbodyWorld.LastSleeperGroups, Is.EqualTo(2), $"step {i}: 20 m apart, no shared box over the posts between");
+                if (i > 0) Assert.That(SoftbodyWorld.LastSleeperQueries, Is.EqualTo(2), $"step {i}: no shared box that found the posts, split, and had both check alone");
+            }
+            Assert.That(SoftbodyWorld.LastSleeperQueries, Is.EqualTo(2), "one query each, as without groups");
         }
     }
 }
