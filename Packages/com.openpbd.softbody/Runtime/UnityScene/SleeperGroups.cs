@@ -22,9 +22,9 @@ namespace OpenPbd.UnityScene
     /// between them) has its members check alone that step and splits in two along its box's longest axis; a group of one
     /// that still finds too many (a body among its own child colliders, which its own check leaves out) stops querying
     /// and its member checks alone each step, until the group changes. So a sparse scene comes back to about one query a
-    /// sleeper, as without groups. A sleeper joins the group nearest to it if that one is within twice its size, whose box
-    /// grows to hold it, and starts a group otherwise; a group's box is fitted to its members again when one leaves;
-    /// groups do not merge. Not seen: a change of a collider's shape that
+    /// sleeper, as without groups. A sleeper joins the group nearest to it, however far (an empty scene between costs
+    /// nothing), whose box grows to hold it; a group's box is fitted to its members again when one leaves; groups do not
+    /// merge, so a far sleeper joining a crowded group can leave it split in several. Not seen: a change of a collider's shape that
     /// keeps its transform and bounds (a MeshCollider given another mesh of the same bounds, terrain heights edited within
     /// its bounds), and a collider entering or leaving a sleeper's own hierarchy by a reparenting above its own parent,
     /// coming into that sleeper's range.
@@ -263,8 +263,8 @@ namespace OpenPbd.UnityScene
         }
 
         /// <summary>
-        /// The group whose box is closest to <paramref name="box"/> (the first one it meets), if it is no farther than twice
-        /// the box's size; otherwise a new one, so that a far sleeper does not stretch a group across the scene between.
+        /// The group whose box is closest to <paramref name="box"/> (the first one it meets), or a new one when there is none.
+        /// However far: an empty scene between costs nothing, and a full one makes the group split.
         /// </summary>
         Group Nearest(Bounds box)
         {
@@ -275,9 +275,7 @@ namespace OpenPbd.UnityScene
                 float gap = Gap(group.Box, box);
                 if (gap < bestGap) { best = group; bestGap = gap; }
             }
-            Vector3 size = box.size;
-            float reach = 2f * Mathf.Max(size.x, Mathf.Max(size.y, size.z));
-            if (best != null && bestGap <= reach * reach) return best; // Gap is squared
+            if (best != null) return best;
             best = m_FreeGroups.Count > 0 ? m_FreeGroups.Pop() : new Group();
             m_Groups.Add(best);
             return best;

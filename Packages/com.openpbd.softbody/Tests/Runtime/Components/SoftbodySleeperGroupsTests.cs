@@ -373,28 +373,34 @@ namespace OpenPbd.Tests.Components
         }
 
         [UnityTest]
-        public IEnumerator SleepersFarApartStartGroupsOfTheirOwn()
+        public IEnumerator SleepersFarApartWithNothingBetweenShareOneQuery()
         {
             var row = new List<Softbody>();
             m_Scene.Ground(Vector3.zero, 2f);
             m_Scene.Ground(new Vector3(20f, 0f, 0f), 2f);
+            row.Add(m_Scene.Cube(new Vector3(0f, 0.3f, 0f), 0.5f, 0.125f, 1e-6f, Settings()));
+            row.Add(m_Scene.Cube(new Vector3(20f, 0.3f, 0f), 0.5f, 0.125f, 1e-6f, Settings()));
+            yield return UntilAllAsleep(row);
+            yield return SoftbodyScene.FixedSteps(3);
+            Assert.That(SoftbodyWorld.LastSleeperGroups, Is.EqualTo(1), "20 m apart, but the box between holds only their grounds");
+            Assert.That(SoftbodyWorld.LastSleeperQueries, Is.EqualTo(1));
+        }
+
+        [UnityTest]
+        public IEnumerator SleepersFarApartWithCollidersBetweenEndInGroupsOfTheirOwn()
+        {
+            var row = new List<Softbody>();
             for (int i = 0; i < 60; i++) // the 20 m between them full of posts, in neither one's range
             {
                 var post = m_Scene.Track(new GameObject("post " + i));
                 post.transform.position = new Vector3(2f + 16f * i / 59f, 0.5f, 0f);
                 post.AddComponent<BoxCollider>().size = new Vector3(0.1f, 1f, 0.1f);
             }
-            row.Add(m_Scene.Cube(new Vector3(0f, 0.3f, 0f), 0.5f, 0.125f, 1e-6f, Settings()));
-            row.Add(m_Scene.Cube(new Vector3(20f, 0.3f, 0f), 0.5f, 0.125f, 1e-6f, Settings()));
-            for (int i = 0; i < 500 && !row.TrueForAll(b => b.IsSleeping); i++) yield return new WaitForFixedUpdate();
-            Assert.That(row.TrueForAll(b => b.IsSleeping), Is.True);
-            for (int i = 0; i < 5; i++)
-            {
-                yield return new WaitForFixedUpdate();
-                Assert.That(SoftbodyWorld.LastSleeperGroups, Is.EqualTo(2), $"step {i}: 20 m apart, no shared box over the posts between");
-                if (i > 0) Assert.That(SoftbodyWorld.LastSleeperQueries, Is.EqualTo(2), $"step {i}: no shared box that found the posts, split, and had both check alone");
-            }
+            yield return RowAsleep(row, 2, 20f);
+            yield return SoftbodyScene.FixedSteps(3);
+            Assert.That(SoftbodyWorld.LastSleeperGroups, Is.EqualTo(2), "one group would query the 60 posts every step");
             Assert.That(SoftbodyWorld.LastSleeperQueries, Is.EqualTo(2), "one query each, as without groups");
+            Assert.That(row.TrueForAll(b => b.IsSleeping), Is.True);
         }
     }
 }
