@@ -34,9 +34,7 @@ namespace OpenPbd.Tests.Components
         {
             m_Scene.Ground(new Vector3(spacing * (count - 1) * 0.5f, 0f, 0f), spacing * count + 10f);
             for (int k = 0; k < count; k++) row.Add(m_Scene.Cube(new Vector3(spacing * k, 0.3f, 0f), 0.5f, 0.125f, 1e-6f, Settings()));
-            for (int i = 0; i < 500 && !row.TrueForAll(b => b.IsSleeping); i++) yield return new WaitForFixedUpdate();
-            Assert.That(row.TrueForAll(b => b.IsSleeping), Is.True, "the row came to rest and fell asleep");
-            yield return new WaitForFixedUpdate(); // the last to fall asleep has had its own first check
+            yield return UntilAllAsleep(row);
         }
 
         /// <summary>A static 0.2 m x 1 m x 1 m wall whose face is 4 cm beside the +x side of the cube centred at x = <paramref name="x"/>: in range, not touching.</summary>
@@ -277,10 +275,11 @@ namespace OpenPbd.Tests.Components
             Assert.That(row[0].IsSleeping, Is.True);
         }
 
+        /// <summary>Steps until every body sleeps (at most 10 s), failing otherwise, and one step more: the last to fall asleep has had its first check.</summary>
         static IEnumerator UntilAllAsleep(List<Softbody> row)
         {
             for (int i = 0; i < 500 && !row.TrueForAll(b => b.IsSleeping); i++) yield return new WaitForFixedUpdate();
-            Assert.That(row.TrueForAll(b => b.IsSleeping), Is.True, "all asleep");
+            Assert.That(row.TrueForAll(b => b.IsSleeping), Is.True, "all came to rest and fell asleep");
             yield return new WaitForFixedUpdate();
         }
 
