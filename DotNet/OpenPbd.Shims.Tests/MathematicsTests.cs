@@ -32,6 +32,19 @@ namespace OpenPbd.Shims.Tests
         }
 
         [Test]
+        public void Double3IndexesItsComponentsAndRefusesOthers()
+        {
+            var v = new double3(1.5, -2.0, 3.25);
+            Assert.That(v[0], Is.EqualTo(1.5));
+            Assert.That(v[1], Is.EqualTo(-2.0));
+            Assert.That(v[2], Is.EqualTo(3.25));
+            v[1] = 7.0;
+            Assert.That(v.y, Is.EqualTo(7.0));
+            Assert.Throws<System.ArgumentException>(() => { var _ = v[3]; });
+            Assert.Throws<System.ArgumentException>(() => v[-1] = 0.0);
+        }
+
+        [Test]
         public void RsqrtIsReciprocalSquareRoot() => Assert.That(math.rsqrt(4f), Is.EqualTo(0.5f));
 
         [Test]

@@ -5,7 +5,7 @@ namespace Unity.Mathematics
 {
     /// <summary>
     /// Shim of Unity.Mathematics.double3: 3 x double with the component-wise operators of Unity.Mathematics 1.3
-    /// (double3.gen.cs), the implicit conversion from float3 and the explicit one to float3 (float3.gen.cs), and the math
+    /// (double3.gen.cs), its indexer, the implicit conversion from float3 and the explicit one to float3 (float3.gen.cs), and the math
     /// functions the package uses.
     /// </summary>
     [Serializable]
@@ -18,6 +18,12 @@ namespace Unity.Mathematics
         [MethodImpl(MethodImplOptions.AggressiveInlining)] public double3(float3 v) { x = v.x; y = v.y; z = v.z; }
         public static implicit operator double3(double v) => new double3(v);
         public static implicit operator double3(float3 v) => new double3(v);
+        /// <summary>Component by index (0 x, 1 y, 2 z), as Unity.Mathematics' double3 indexer, with its range check.</summary>
+        public unsafe double this[int index]
+        {
+            get { if ((uint)index >= 3) throw new ArgumentException("index must be between[0...2]"); fixed (double3* a = &this) { return ((double*)a)[index]; } }
+            set { if ((uint)index >= 3) throw new ArgumentException("index must be between[0...2]"); fixed (double* a = &x) { a[index] = value; } }
+        }
         [MethodImpl(MethodImplOptions.AggressiveInlining)] public static double3 operator +(double3 a, double3 b) => new double3(a.x + b.x, a.y + b.y, a.z + b.z);
         [MethodImpl(MethodImplOptions.AggressiveInlining)] public static double3 operator -(double3 a, double3 b) => new double3(a.x - b.x, a.y - b.y, a.z - b.z);
         [MethodImpl(MethodImplOptions.AggressiveInlining)] public static double3 operator *(double3 a, double3 b) => new double3(a.x * b.x, a.y * b.y, a.z * b.z);
