@@ -171,6 +171,30 @@ namespace OpenPbd.Shims.Tests
             Assert.That(other[0], Is.EqualTo(1));
         }
 
+        [Test]
+        public void ALogHandlerThatThrowsLeavesTheQueueWhole([Values(0, 1)] int workers)
+        {
+            JobsUtility.JobWorkerCount = workers; // 0: the window runs in order here; 1: as a graph
+            using var after = new NativeArray<int>(1, Allocator.Persistent);
+            Application.LogCallback throwing = (text, stack, type) => { if (text.Contains("concurrent boom")) throw new ApplicationException("handler"); };
+            Application.logMessageReceived += throwing;
+            JobHandle a, b;
+            try
+            {
+                LogAssert.Expect(LogType.Exception, "InvalidOperationException: concurrent boom");
+                a = new ThrowJob().Schedule();
+                b = new AddJob { Values = after, Amount = 7 }.Schedule(workers == 0 ? a : default);
+                Assert.Throws<ApplicationException>(() => JobHandle.CombineDependencies(a, b).Complete(), "the handler's exception reaches the caller");
+            }
+            finally { Application.logMessageReceived -= throwing; }
+            Assert.That(a.IsCompleted, Is.True, "the failed job is done, not lost");
+            JobHandle.CombineDependencies(a, b).Complete();
+            Assert.That(after[0], Is.EqualTo(7), "the other job ran, now or at this Complete");
+            var next = new AddJob { Values = after, Amount = 1 }.Schedule();
+            next.Complete();
+            Assert.That(after[0], Is.EqualTo(8), "and the queue takes new jobs");
+        }
+
         struct EmptyJob : IJob { public void Execute() { } }
 
         struct NestedScheduleJob : IJob

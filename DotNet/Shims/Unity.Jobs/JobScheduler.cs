@@ -110,6 +110,7 @@ namespace Unity.Jobs
                 t_InJob = true;
                 try { JobGraph.Execute(s_Queue, s_Head, count); }
                 finally { t_InJob = false; }
+                s_Logged.Clear();
                 for (int i = s_Head; i < end; i++)
                 {
                     JobRecord r = s_Queue[i];
@@ -118,27 +119,32 @@ namespace Unity.Jobs
                     if (e == null) continue;
                     r.JobError = null;
                     if (r.IsRun) r.Error = e;
-                    else UnityEngine.Debug.LogException(e);
+                    else s_Logged.Add(e);
                 }
                 s_Head = end;
+                // Logged once the queue is consistent: a log handler that throws leaves no job half done.
+                foreach (var e in s_Logged) UnityEngine.Debug.LogException(e);
+                s_Logged.Clear();
                 return;
             }
             while (s_Head < end)
             {
                 JobRecord record = s_Queue[s_Head];
                 s_Queue[s_Head++] = null;
+                Exception failed = null;
                 t_InJob = true;
                 try { record.Execute(); }
-                catch (Exception e)
-                {
-                    if (record.IsRun) record.Error = e; // Run: rethrown to its caller
-                    else UnityEngine.Debug.LogException(e);
-                }
+                catch (Exception e) { failed = e; }
                 finally { t_InJob = false; }
                 record.Executed = true;
                 record.DeallocateContainers();
+                if (failed == null) continue;
+                if (record.IsRun) record.Error = failed; // Run: rethrown to its caller
+                else UnityEngine.Debug.LogException(failed); // after the job is done: a throwing log handler leaves the rest queued
             }
         }
+
+        static readonly List<Exception> s_Logged = new List<Exception>();
 
         /// <summary>Whether each record of [start, end) depends directly on the one before it (then none can overlap).</summary>
         static bool IsChain(int start, int end)
