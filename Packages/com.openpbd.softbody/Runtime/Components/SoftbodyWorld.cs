@@ -123,6 +123,9 @@ namespace OpenPbd.Components
             foreach (var sleepers in s_Sleepers) sleepers.Remove(scene);
         }
 
+        /// <summary>Whether <paramref name="body"/> is stepped by a <see cref="Step"/> of <paramref name="mode"/>: alive, enabled, in that update mode.</summary>
+        static bool SteppedIn(Softbody body, SoftbodyUpdateMode mode) => body != null && body.isActiveAndEnabled && body.settings.updateMode == mode;
+
         static SleeperGroups Sleepers(SoftbodyUpdateMode mode) =>
             mode == SoftbodyUpdateMode.FixedUpdate ? s_Sleepers[0] : mode == SoftbodyUpdateMode.Update ? s_Sleepers[1] : null;
 
@@ -166,7 +169,7 @@ namespace OpenPbd.Components
             sleepers.BeginStep();
             foreach (var body in s_Snapshot)
             {
-                if (body == null || !body.isActiveAndEnabled || body.settings.updateMode != mode || !body.IsSleeping || !body.IsBuilt) continue;
+                if (!SteppedIn(body, mode) || !body.IsSleeping || !body.IsBuilt) continue;
                 try { sleepers.Add(body.SceneColliders, body.Simulation.System, dt); }
                 catch (System.Exception e) { Debug.LogException(e, body); } // not in a group: it checks alone
             }
@@ -174,7 +177,7 @@ namespace OpenPbd.Components
             catch (System.Exception e) { Debug.LogException(e); } // the sleepers not yet answered check alone
             foreach (var body in s_Snapshot)
             {
-                if (body == null || !body.isActiveAndEnabled || body.settings.updateMode != mode) continue;
+                if (!SteppedIn(body, mode)) continue;
                 try
                 {
                     if (body.BeginStep(dt)) s_Due.Add(body);
