@@ -37,6 +37,16 @@ namespace OpenPbd.Tests.Components
 
         public T Track<T>(T o) where T : Object { m_Objects.Add(o); return o; }
 
+        /// <summary>The sleeping tests' body settings: particles of 3 cm radius, 20 substeps, sleeping as given.</summary>
+        public static SoftbodySettings SleepTestSettings(bool sleeping = true)
+        {
+            var s = SoftbodySettings.Default;
+            s.particleRadius = 0.03f;
+            s.substeps = 20;
+            s.sleeping = sleeping;
+            return s;
+        }
+
         /// <summary>A static box collider whose top face is at <paramref name="top"/>.</summary>
         public BoxCollider Ground(Vector3 top, float size = 10f)
         {

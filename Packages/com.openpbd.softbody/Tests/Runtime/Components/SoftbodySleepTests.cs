@@ -22,14 +22,7 @@ namespace OpenPbd.Tests.Components
         [SetUp] public void SetUp() => m_Scene = new SoftbodyScene();
         [TearDown] public void TearDown() => m_Scene.Dispose();
 
-        static SoftbodySettings Settings(bool sleeping = true)
-        {
-            var s = SoftbodySettings.Default;
-            s.particleRadius = 0.03f;
-            s.substeps = 20;
-            s.sleeping = sleeping;
-            return s;
-        }
+        static SoftbodySettings Settings(bool sleeping = true) => SoftbodyScene.SleepTestSettings(sleeping);
 
         /// <summary>A 0.5 m jelly cube (64 particles) dropped 5 cm onto a ground box at y = 0.</summary>
         Softbody RestingCube(Vector3 at, SoftbodySettings settings)

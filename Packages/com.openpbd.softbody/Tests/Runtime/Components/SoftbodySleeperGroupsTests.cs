@@ -21,13 +21,7 @@ namespace OpenPbd.Tests.Components
         [SetUp] public void SetUp() => m_Scene = new SoftbodyScene();
         [TearDown] public void TearDown() => m_Scene.Dispose();
 
-        static SoftbodySettings Settings()
-        {
-            var s = SoftbodySettings.Default;
-            s.particleRadius = 0.03f;
-            s.substeps = 20;
-            return s;
-        }
+        static SoftbodySettings Settings() => SoftbodyScene.SleepTestSettings();
 
         /// <summary><paramref name="count"/> 0.5 m jelly cubes 1.5 m apart along x on one ground, stepped until all sleep.</summary>
         IEnumerator RowAsleep(List<Softbody> row, int count, float spacing = 1.5f)
