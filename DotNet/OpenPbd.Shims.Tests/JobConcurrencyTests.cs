@@ -80,17 +80,92 @@ namespace OpenPbd.Shims.Tests
         }
 
         [Test]
-        public void ScheduleBatchedJobsAlsoRunsIndependentJobsAtOnce()
+        public void ScheduleBatchedJobsStartsTheJobsAndReturnsWhileTheyRun()
         {
             using var a = new NativeArray<int>(2, Allocator.Persistent);
-            using var b = new NativeArray<int>(2, Allocator.Persistent);
-            JobHandle ha = new RendezvousJob { Side = 0, Met = a }.Schedule();
-            JobHandle hb = new RendezvousJob { Side = 1, Met = b }.Schedule();
+            JobHandle h = new RendezvousJob { Side = 0, Met = a }.Schedule();
             JobHandle.ScheduleBatchedJobs();
-            Assert.That(ha.IsCompleted && hb.IsCompleted, Is.True);
-            ha.Complete();
-            hb.Complete();
-            Assert.That(a[0] + b[0], Is.EqualTo(2));
+            bool met = Rendezvous(1); // the main thread, not in a job: only a worker can be running the other side
+            h.Complete();
+            Assert.That(met, Is.True, "the kicked job ran on a worker while the main thread went on");
+            Assert.That(a[0], Is.EqualTo(1));
+            Assert.That(a[1], Is.Not.EqualTo(Thread.CurrentThread.ManagedThreadId));
+        }
+
+        [Test]
+        public void IsCompletedKicksTheBatch()
+        {
+            using var a = new NativeArray<int>(2, Allocator.Persistent);
+            JobHandle h = new RendezvousJob { Side = 0, Met = a }.Schedule();
+            bool completed = h.IsCompleted; // as Unity's ScheduleBatchedJobsAndIsCompleted: starts the batch
+            bool met = Rendezvous(1);
+            h.Complete();
+            Assert.That(completed, Is.False, "the job waits for the main thread's side");
+            Assert.That(met, Is.True, "IsCompleted started it on a worker");
+        }
+
+        [Test]
+        public void CompleteKicksTheWholeBatchButRunsOnlyWhatItWaitsFor()
+        {
+            using var a = new NativeArray<int>(2, Allocator.Persistent);
+            using var b = new NativeArray<int>(1, Allocator.Persistent);
+            JobHandle other = new RendezvousJob { Side = 0, Met = a }.Schedule(); // scheduled first, not waited for
+            JobHandle mine = new AddJob { Values = b, Amount = 5 }.Schedule();
+            mine.Complete();
+            Assert.That(b[0], Is.EqualTo(5));
+            bool met = Rendezvous(1); // the other job was started by that Complete, on a worker
+            other.Complete();
+            Assert.That(met, Is.True, "Complete kicked the job it does not wait for, and left it to a worker");
+            Assert.That(a[1], Is.Not.EqualTo(Thread.CurrentThread.ManagedThreadId));
+        }
+
+        struct ThrowAfterJob : IJob
+        {
+            public int Id;
+            public int WaitForCounter; // spins (up to the timeout) until s_Counter reaches it
+            public NativeArray<int> Order; // [0]: the order it failed in
+            public void Execute()
+            {
+                var clock = System.Diagnostics.Stopwatch.StartNew();
+                while (Volatile.Read(ref s_Counter) < WaitForCounter && clock.ElapsedMilliseconds < RendezvousMilliseconds) Thread.Yield();
+                Order[0] = Interlocked.Increment(ref s_Counter);
+                throw new InvalidOperationException("job " + Id);
+            }
+        }
+
+        [Test]
+        public void JobExceptionsAreLoggedInScheduleOrderWhateverOrderTheyFailIn()
+        {
+            using var firstOrder = new NativeArray<int>(1, Allocator.Persistent);
+            using var secondOrder = new NativeArray<int>(1, Allocator.Persistent);
+            var logged = new List<string>();
+            Application.LogCallback record = (text, stack, type) => { if (type == LogType.Exception) logged.Add(text); };
+            Application.logMessageReceived += record;
+            try
+            {
+                LogAssert.Expect(LogType.Exception, "InvalidOperationException: job 1");
+                LogAssert.Expect(LogType.Exception, "InvalidOperationException: job 2");
+                JobHandle first = new ThrowAfterJob { Id = 1, WaitForCounter = 1, Order = firstOrder }.Schedule(); // fails second
+                JobHandle second = new ThrowAfterJob { Id = 2, WaitForCounter = 0, Order = secondOrder }.Schedule();
+                JobHandle.CombineDependencies(first, second).Complete();
+            }
+            finally { Application.logMessageReceived -= record; }
+            Assert.That(secondOrder[0], Is.EqualTo(1), "the second one failed first (both ran at once)");
+            Assert.That(firstOrder[0], Is.EqualTo(2));
+            Assert.That(logged, Is.EqualTo(new[] { "InvalidOperationException: job 1", "InvalidOperationException: job 2" }));
+        }
+
+        [Test]
+        public void WithNoWorkerAKickedJobWaitsForTheMainThreadsComplete()
+        {
+            JobsUtility.JobWorkerCount = 0;
+            using var a = new NativeArray<int>(1, Allocator.Persistent);
+            JobHandle h = new AddJob { Values = a, Amount = 3 }.Schedule();
+            JobHandle.ScheduleBatchedJobs();
+            Thread.Sleep(20);
+            Assert.That(h.IsCompleted, Is.False, "no thread but the main one runs jobs");
+            h.Complete();
+            Assert.That(a[0], Is.EqualTo(3));
         }
 
         struct RendezvousBatchJob : IJobParallelFor

@@ -4,6 +4,7 @@ using NUnit.Framework;
 using Unity.Collections;
 using Unity.Collections.LowLevel.Unsafe;
 using Unity.Jobs;
+using Unity.Jobs.LowLevel.Unsafe;
 using UnityEngine;
 using UnityEngine.TestTools;
 using UnityEngine.TestTools.Harness;
@@ -83,8 +84,12 @@ namespace OpenPbd.Shims.Tests
             var e = Assert.Throws<InvalidOperationException>(() => { var _ = values[0]; });
             Assert.That(e.Message, Is.EqualTo("The previously scheduled job JobSafetyTests:Fill writes to the Unity.Collections.NativeArray`1[System.Int32] Fill.Values. " +
                 "You must call JobHandle.Complete() on the job JobSafetyTests:Fill, before you can read from the Unity.Collections.NativeArray`1[System.Int32] safely."));
+            int workers = JobsUtility.JobWorkerCount;
+            JobsUtility.JobWorkerCount = JobsUtility.JobWorkerMaximumCount;
             JobHandle.ScheduleBatchedJobs();
-            Assert.That(h.IsCompleted, Is.True, "the job ran");
+            bool ran = System.Threading.SpinWait.SpinUntil(() => h.IsCompleted, 5000);
+            JobsUtility.JobWorkerCount = workers;
+            Assert.That(ran, Is.True, "the job ran on a worker");
             Assert.Throws<InvalidOperationException>(() => values[0] = 1, "but only Complete gives the array back");
             Assert.Throws<InvalidOperationException>(() => values.Dispose(), "nor may it be deallocated");
             h.Complete();

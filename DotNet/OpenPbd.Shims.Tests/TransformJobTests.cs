@@ -268,32 +268,81 @@ namespace OpenPbd.Shims.Tests
             transforms.Dispose();
         }
 
+        struct ShiftX : IJobParallelForTransform
+        {
+            public NativeArray<float> Seen;
+            public float X;
+            public int SleepMs;
+
+            public void Execute(int index, TransformAccess transform)
+            {
+                if (SleepMs > 0) Thread.Sleep(SleepMs);
+                Seen[index] = transform.localPosition.x;
+                transform.localPosition = new Vector3(X, 0f, 0f);
+            }
+        }
+
+        [Test]
+        public void TwoJobsWritingOneHierarchyRunInKickOrderAndCompletingTheSecondRunsTheFirst([Values(0, 1)] int workers)
+        {
+            // No dependency between them (two arrays over one hierarchy): the hierarchy's fence orders them.
+            int saved = JobsUtility.JobWorkerCount;
+            JobsUtility.JobWorkerCount = Math.Min(workers, JobsUtility.JobWorkerMaximumCount);
+            try
+            {
+                Transform[] bones = Forest(1, 2, out _);
+                var first = new TransformAccessArray(bones);
+                var second = new TransformAccessArray(new[] { bones[1], bones[0] });
+                using var seenFirst = new NativeArray<float>(2, Allocator.TempJob);
+                using var seenSecond = new NativeArray<float>(2, Allocator.TempJob);
+                JobHandle a = new ShiftX { Seen = seenFirst, X = 1f, SleepMs = 20 }.Schedule(first);
+                JobHandle.ScheduleBatchedJobs();
+                JobHandle b = new ShiftX { Seen = seenSecond, X = 2f }.Schedule(second);
+                b.Complete(); // with no worker, only this Complete can run a: it waits for it through the fence
+                Assert.That(seenSecond.ToArray(), Is.EqualTo(new[] { 1f, 1f }), "the second job saw the first one's writes");
+                Assert.That(a.IsCompleted, Is.True);
+                a.Complete();
+                Assert.That(seenFirst.ToArray(), Is.EqualTo(new[] { 0f, 0f }));
+                Assert.That(bones[0].localPosition.x, Is.EqualTo(2f));
+                first.Dispose();
+                second.Dispose();
+            }
+            finally { JobsUtility.JobWorkerCount = saved; }
+        }
+
         [Test]
         public void MainThreadAccessToAFencedHierarchyCompletesItsJobs()
         {
-            Transform[] bones = Forest(2, 2, out Transform[] roots);
-            var other = new GameObject("other").transform;
-            m_Objects.Add(other.gameObject);
-            var transforms = new TransformAccessArray(new[] { bones[0], bones[2] }); // both under root 0
-            using var threads = new NativeArray<int>(4, Allocator.TempJob);
-            JobHandle h = new PlaceByIndex { Threads = threads }.Schedule(transforms);
-            other.position = Vector3.one;
-            Assert.That(bones[1].localPosition, Is.EqualTo(Vector3.zero), "root 1's hierarchy is not fenced");
-            Assert.That(h.IsCompleted, Is.False);
-            Assert.That(roots[0].position, Is.EqualTo(new Vector3(0f, 0f, 0f)), "reading root 0 waits for the job...");
-            Assert.That(h.IsCompleted, Is.True);
-            Assert.That(bones[2].localPosition, Is.EqualTo(new Vector3(1f, 0f, 0f)), "...so the main thread sees its writes");
-            Assert.That(threads[0], Is.Not.EqualTo(0), "and the job's containers are the main thread's again");
-            Assert.That(Transform.s_Fences, Is.EqualTo(0), "no fence left");
-            h.Complete();
+            // No worker: only the main thread runs the jobs, when an access waits for them (IsCompleted kicks the batch).
+            int workers = JobsUtility.JobWorkerCount;
+            JobsUtility.JobWorkerCount = 0;
+            try
+            {
+                Transform[] bones = Forest(2, 2, out Transform[] roots);
+                var other = new GameObject("other").transform;
+                m_Objects.Add(other.gameObject);
+                var transforms = new TransformAccessArray(new[] { bones[0], bones[2] }); // both under root 0
+                using var threads = new NativeArray<int>(4, Allocator.TempJob);
+                JobHandle h = new PlaceByIndex { Threads = threads }.Schedule(transforms);
+                other.position = Vector3.one;
+                Assert.That(bones[1].localPosition, Is.EqualTo(Vector3.zero), "root 1's hierarchy is not fenced");
+                Assert.That(h.IsCompleted, Is.False);
+                Assert.That(roots[0].position, Is.EqualTo(new Vector3(0f, 0f, 0f)), "reading root 0 waits for the job...");
+                Assert.That(h.IsCompleted, Is.True);
+                Assert.That(bones[2].localPosition, Is.EqualTo(new Vector3(1f, 0f, 0f)), "...so the main thread sees its writes");
+                Assert.That(threads[0], Is.Not.EqualTo(0), "and the job's containers are the main thread's again");
+                Assert.That(Transform.s_Fences, Is.EqualTo(0), "no fence left");
+                h.Complete();
 
-            JobHandle readOnly = new RecordsValidity { Seen = threads }.ScheduleReadOnly(transforms, 1);
-            Assert.That(bones[2].position, Is.EqualTo(new Vector3(1f, 0f, 0f)));
-            Assert.That(readOnly.IsCompleted, Is.False, "reading does not wait for a read-only job");
-            bones[0].localScale = Vector3.one;
-            Assert.That(readOnly.IsCompleted, Is.True, "writing does");
-            readOnly.Complete();
-            transforms.Dispose();
+                JobHandle readOnly = new RecordsValidity { Seen = threads }.ScheduleReadOnly(transforms, 1);
+                Assert.That(bones[2].position, Is.EqualTo(new Vector3(1f, 0f, 0f)));
+                Assert.That(readOnly.IsCompleted, Is.False, "reading does not wait for a read-only job");
+                bones[0].localScale = Vector3.one;
+                Assert.That(readOnly.IsCompleted, Is.True, "writing does");
+                readOnly.Complete();
+                transforms.Dispose();
+            }
+            finally { JobsUtility.JobWorkerCount = workers; }
         }
 
         [Test]

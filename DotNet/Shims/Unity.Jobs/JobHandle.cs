@@ -2,9 +2,9 @@ namespace Unity.Jobs
 {
     /// <summary>
     /// Shim of Unity.Jobs.JobHandle (UnityCsReference Runtime/Jobs/ScriptBindings/JobHandle.bindings.cs): names a
-    /// scheduled job. A default handle is complete. Jobs run when kicked (ScheduleBatchedJobs or Complete), see
-    /// <see cref="JobScheduler"/>. Complete runs the job and its dependencies, makes their containers usable on the main
-    /// thread again, and rethrows the first exception a job threw (Unity logs it instead: either way the test fails).
+    /// scheduled job. A default handle is complete. Jobs start when kicked (ScheduleBatchedJobs, Complete or IsCompleted),
+    /// see <see cref="JobScheduler"/>. Complete waits for the job and its dependencies and makes their containers usable on
+    /// the main thread again; a scheduled job's exception is logged, a Run job's rethrown.
     /// </summary>
     public struct JobHandle
     {
@@ -18,8 +18,8 @@ namespace Unity.Jobs
 
         public void Complete() => JobScheduler.Complete(this);
 
-        /// <summary>Starts every scheduled job (here: runs them, independent ones at once, on the calling thread and the workers, and returns when all ran; see JobScheduler).</summary>
-        public static void ScheduleBatchedJobs() => JobScheduler.ExecuteThrough(long.MaxValue);
+        /// <summary>Starts every scheduled job on the worker threads and returns at once (see JobScheduler).</summary>
+        public static void ScheduleBatchedJobs() => JobScheduler.Kick();
 
         public static void CompleteAll(ref JobHandle job0, ref JobHandle job1)
         {

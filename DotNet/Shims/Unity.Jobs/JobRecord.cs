@@ -24,15 +24,18 @@ namespace Unity.Jobs
         internal int[] FieldIndices = new int[4];
         internal int AccessCount;
 
-        // While the record is in a window that JobGraph executes (one kick), see JobGraph.
-        internal int WindowIndex;
-        internal int Units;               // units of work this kick
-        internal int UnitsClaimed;        // handed out (under JobGraph's lock)
+        // Once the record is kicked, see JobGraph.
+        internal int Units;               // units of work
+        internal int UnitsClaimed;        // handed out (under JobGraph's lock, or by the thread that readied it)
         internal int UnitsLeft;           // not yet finished (Interlocked)
-        internal int PendingDependencies; // dependencies in the window not yet executed (under JobGraph's lock)
-        internal JobRecord[] Dependents = new JobRecord[2];
+        internal int Pending;             // dependencies not yet finished, plus the kick's hold (Interlocked)
+        internal bool Closed;             // finished: no dependent may be added (under the record's lock)
+        internal JobRecord[] Dependents = new JobRecord[2]; // under the record's lock until Closed, then its finisher's
         internal int DependentCount;
-        internal Exception JobError;      // the first exception the job threw, logged (or rethrown for Run) on the main thread
+        internal Exception JobError;      // the first exception the job threw, logged on the main thread
+        internal int HelpWalk;            // equal to the main thread's walk in Complete: a job that one waits for (main thread)
+        internal JobHandle[] FencedBy = new JobHandle[0]; // kicked transform jobs it waits for besides Dependencies (main thread)
+        internal int FenceCount;
 
         internal abstract string Name { get; }
         internal abstract JobField[] Fields { get; }
@@ -40,7 +43,7 @@ namespace Unity.Jobs
         /// <summary>Why the job type cannot be scheduled (a reference-type field), or null.</summary>
         internal virtual string TypeError => null;
 
-        /// <summary>Runs the job's work when its window cannot overlap (on the kicking thread; parallel-for batches also on the workers); a graph run uses <see cref="ExecuteUnit"/>.</summary>
+        /// <summary>Runs the whole job on the calling thread (Run); a kicked job runs by units, <see cref="ExecuteUnit"/>.</summary>
         internal abstract void Execute();
 
         /// <summary>
@@ -65,6 +68,12 @@ namespace Unity.Jobs
         internal virtual void DeallocateContainers() { }
 
         internal abstract void ReturnToPool();
+
+        internal void AddFence(JobRecord earlier)
+        {
+            if (FenceCount == FencedBy.Length) Array.Resize(ref FencedBy, Math.Max(2, FenceCount * 2));
+            FencedBy[FenceCount++] = new JobHandle(earlier, earlier.Version);
+        }
 
         internal void AddDependency(JobHandle handle)
         {
@@ -129,8 +138,12 @@ namespace Unity.Jobs
             AccessCount = 0;
             for (int d = 0; d < DependencyCount; d++) Dependencies[d] = default;
             DependencyCount = 0;
+            for (int f = 0; f < FenceCount; f++) FencedBy[f] = default;
+            FenceCount = 0;
             Executed = false;
+            Closed = false;
             Error = null;
+            JobError = null;
             IsRun = false;
             Version++;
             ReturnToPool();

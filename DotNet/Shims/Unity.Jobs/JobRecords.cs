@@ -24,7 +24,7 @@ namespace Unity.Jobs
     /// the job data whose writable containers are restricted to the batch's indices (Unity's ReadWriteBuffer rule);
     /// otherwise one pass on one thread (IJobFor.Schedule).
     /// </summary>
-    abstract class IndexedJobRecord<T> : JobRecord<T>, IBatchedJob where T : struct
+    abstract class IndexedJobRecord<T> : JobRecord<T> where T : struct
     {
         internal int Length, BatchSize;
         internal bool Parallel;
@@ -45,7 +45,7 @@ namespace Unity.Jobs
                 return;
             }
             int batches = (Length + BatchSize - 1) / BatchSize;
-            if (batches > 0) JobWorkers.Run(this, batches);
+            for (int b = 0; b < batches; b++) ExecuteBatch(b);
         }
 
         internal override int UnitCount => Parallel ? (Length + BatchSize - 1) / BatchSize : 1;

@@ -1,32 +1,29 @@
 using System;
 using System.Collections.Generic;
+using System.Threading;
 using Unity.Jobs.LowLevel.Unsafe;
 
 namespace Unity.Jobs
 {
     /// <summary>
-    /// Harness-only: the job queue. As in Unity, Schedule only queues a job; JobHandle.ScheduleBatchedJobs or a Complete
-    /// kicks the queued jobs (up to the completed one), which then run as Unity's job system runs them (Unity manual, "Job
-    /// system overview": worker threads take jobs from the queue, and the main thread helps while it waits in Complete;
-    /// "Job dependencies": a job starts only once the jobs it depends on are done): the window of kicked jobs is executed
-    /// as a dependency graph by the calling thread and <see cref="JobsUtility.JobWorkerCount"/> worker threads
-    /// (<see cref="JobGraph"/>), so independent jobs run at the same time and the batches of independent parallel jobs
-    /// interleave. A window that cannot overlap (one job, a linear chain, or no workers) runs in schedule order on the
-    /// calling thread, a parallel job's batches also on the workers (<see cref="JobWorkers.Run"/>). The kick returns once
-    /// every job of the window ran (Unity's ScheduleBatchedJobs returns at once; the shim has no concurrency between the
-    /// main thread and running jobs, see development.md).
+    /// Harness-only: the job queue. As in Unity, Schedule only queues a job (a batch); a kick starts the queued jobs:
+    /// JobHandle.ScheduleBatchedJobs, and Complete and IsCompleted, which kick the batch first (UnityCsReference 2022.3
+    /// Runtime/Jobs/ScriptBindings/JobHandle.bindings.cs: ScheduleBatchedJobsAndComplete, ScheduleBatchedJobsAndIsCompleted).
+    /// A kick hands the jobs to <see cref="JobGraph"/> and returns at once: the worker threads run them while the main thread
+    /// goes on, and a Complete waits for its job, helping with ready jobs meanwhile.
     /// With ENABLE_UNITY_COLLECTIONS_CHECKS, Schedule checks each container the job holds as Unity's safety system does
     /// (which is what makes jobs that may run at the same time free of conflicts), and until the job is completed the main
     /// thread may not touch what it writes, nor write what it reads. Schedule, Complete and Run are main-thread calls
     /// (calling them from inside a job, on any thread, throws); none allocates once the record pools are warm. An exception
-    /// a scheduled job throws is logged with Debug.LogException (on the main thread, after the window, in schedule order)
-    /// and its dependents still run, as in Unity; Run executes on the calling thread and lets it propagate. A job struct
-    /// holding a reference-type field is refused, as Unity's job reflection refuses it.
+    /// a scheduled job throws is logged with Debug.LogException on the main thread, at its next Complete, IsCompleted or
+    /// ScheduleBatchedJobs, in schedule order (Unity logs it from the job system), and its dependents still run, as in
+    /// Unity; Run executes on the calling thread at once and lets it propagate. A job struct holding a reference-type field
+    /// is refused, as Unity's job reflection refuses it.
     /// </summary>
     static class JobScheduler
     {
         static JobRecord[] s_Queue = new JobRecord[64];
-        static int s_Head, s_Tail;
+        static int s_Queued;                 // scheduled, not yet kicked: the batch
         static long s_Sequence;
         static int s_Walk;
         static readonly Stack<JobRecord> s_Stack = new Stack<JobRecord>();
@@ -65,12 +62,13 @@ namespace Unity.Jobs
             record.CommitAccesses();
 #endif
             record.Sequence = ++s_Sequence;
-            if (s_Tail == s_Queue.Length)
+            if (isRun)
             {
-                if (s_Head > 0) { Array.Copy(s_Queue, s_Head, s_Queue, 0, s_Tail - s_Head); s_Tail -= s_Head; Array.Clear(s_Queue, s_Tail, s_Head); s_Head = 0; }
-                else Array.Resize(ref s_Queue, s_Queue.Length * 2);
+                RunNow(record);
+                return new JobHandle(record, record.Version);
             }
-            s_Queue[s_Tail++] = record;
+            if (s_Queued == s_Queue.Length) Array.Resize(ref s_Queue, s_Queue.Length * 2);
+            s_Queue[s_Queued++] = record;
             return new JobHandle(record, record.Version);
         }
 
@@ -89,87 +87,59 @@ namespace Unity.Jobs
 
         static bool IsLive(JobHandle h) => h.m_Record != null && h.m_Record.Version == h.m_Version;
 
-        /// <summary>Runs every queued job up to and including the one with <paramref name="sequence"/>.</summary>
-        internal static void ExecuteThrough(long sequence)
+        /// <summary>Run: executes the job on the calling thread now (its Complete rethrows what it threw).</summary>
+        static void RunNow(JobRecord record)
         {
-            int end = s_Head;
-            while (end < s_Tail && s_Queue[end].Sequence <= sequence) end++;
-            // A Run job (always the last of its window: Run completes it at once) executes on the calling thread.
-            if (end - s_Head > 1 && s_Queue[end - 1].IsRun) RunWindow(end - 1);
-            RunWindow(end);
-            if (s_Head == s_Tail) s_Head = s_Tail = 0;
+            t_InJob = true;
+            try { record.Execute(); }
+            catch (Exception e) { record.Error = e; }
+            finally { t_InJob = false; }
+            try { record.DeallocateContainers(); }
+            catch (Exception e) { record.Error ??= e; }
+            record.Executed = true;
         }
 
-        /// <summary>Executes the queued records [s_Head, end): as a graph when they can overlap, else in order here.</summary>
-        static void RunWindow(int end)
+        /// <summary>
+        /// ScheduleBatchedJobs: hands every queued job to the graph, where the workers start on them, then logs the failures
+        /// of jobs already executed. A kick from inside a job starts nothing: Schedule is refused there, so the thread has
+        /// no batch of its own (the main thread's is kicked by its next Complete, IsCompleted or ScheduleBatchedJobs).
+        /// </summary>
+        internal static void Kick(bool wake = true)
         {
-            int count = end - s_Head;
-            if (count == 0) return;
-            if (count > 1 && JobsUtility.JobWorkerCount > 0 && !IsChain(s_Head, end))
-            {
-                t_InJob = true;
-                try { JobGraph.Execute(s_Queue, s_Head, count); }
-                finally { t_InJob = false; }
-                s_Logged.Clear();
-                for (int i = s_Head; i < end; i++)
-                {
-                    JobRecord r = s_Queue[i];
-                    s_Queue[i] = null;
-                    Exception e = r.JobError;
-                    if (e == null) continue;
-                    r.JobError = null;
-                    if (r.IsRun) r.Error = e;
-                    else s_Logged.Add(e);
-                }
-                s_Head = end;
-                // Logged once the queue is consistent: a log handler that throws leaves no job half done.
-                foreach (var e in s_Logged) UnityEngine.Debug.LogException(e);
-                s_Logged.Clear();
-                return;
-            }
-            while (s_Head < end)
-            {
-                JobRecord record = s_Queue[s_Head];
-                s_Queue[s_Head++] = null;
-                Exception failed = null;
-                t_InJob = true;
-                try { record.Execute(); }
-                catch (Exception e) { failed = e; }
-                finally { t_InJob = false; }
-                record.Executed = true;
-                record.DeallocateContainers();
-                if (failed == null) continue;
-                if (record.IsRun) record.Error = failed; // Run: rethrown to its caller
-                else UnityEngine.Debug.LogException(failed); // after the job is done: a throwing log handler leaves the rest queued
-            }
+            if (t_InJob) return;
+            int queued = s_Queued;
+            s_Queued = 0;
+            JobGraph.Kick(s_Queue, queued, wake);
+            Array.Clear(s_Queue, 0, queued);
+            LogFailures();
         }
 
-        static readonly List<Exception> s_Logged = new List<Exception>();
-
-        /// <summary>Whether each record of [start, end) depends directly on the one before it (then none can overlap).</summary>
-        static bool IsChain(int start, int end)
+        /// <summary>Logs the failures of executed jobs, in schedule order; a log handler that throws leaves the rest for the next call.</summary>
+        static void LogFailures()
         {
-            for (int i = start + 1; i < end; i++)
-            {
-                JobRecord r = s_Queue[i], previous = s_Queue[i - 1];
-                bool found = false;
-                for (int d = 0; d < r.DependencyCount && !found; d++)
-                    found = ReferenceEquals(r.Dependencies[d].m_Record, previous) && IsLive(r.Dependencies[d]);
-                if (!found) return false;
-            }
-            return true;
+            Exception e;
+            while ((e = JobGraph.NextFailure()) != null) UnityEngine.Debug.LogException(e);
         }
 
-        internal static bool IsCompleted(JobHandle h) => !IsLive(h) || h.m_Record.Executed;
+        /// <summary>IsCompleted: kicks the batch (as Unity's ScheduleBatchedJobsAndIsCompleted) and reads whether the job executed.</summary>
+        internal static bool IsCompleted(JobHandle h)
+        {
+            Kick();
+            return !IsLive(h) || Volatile.Read(ref h.m_Record.Executed);
+        }
 
-        /// <summary>Runs the job and everything it depends on, then syncs them; rethrows the exception of a Run job.</summary>
         const string NestedCall = "Jobs can only be scheduled and completed from the main thread, not from inside a job.";
 
+        /// <summary>Kicks the batch, waits for the job (helping with ready jobs), then syncs it and everything it depends on; rethrows a Run job's exception.</summary>
         internal static void Complete(JobHandle h)
         {
             CheckMainThread();
             if (!IsLive(h)) return;
-            ExecuteThrough(h.m_Record.Sequence);
+            if (!h.m_Record.IsRun)
+            {
+                Kick(false); // the main thread takes the first ready unit itself (see JobGraph.Kick)
+                JobGraph.Help(h.m_Record, MarkWaitedFor(h.m_Record));
+            }
             Exception error = null;
             s_Stack.Clear();
             s_Stack.Push(h.m_Record);
@@ -192,12 +162,43 @@ namespace Unity.Jobs
                     }
                 }
             }
-            foreach (var r in synced) r.Sync();
+            // Its dependencies are closed (finished) but may still be in their finisher's last touches: wait for Executed.
+            foreach (var r in synced)
+            {
+                while (!Volatile.Read(ref r.Executed)) Thread.SpinWait(1);
+                r.Sync();
+            }
             synced.Clear();
+            LogFailures();
             if (error != null) System.Runtime.ExceptionServices.ExceptionDispatchInfo.Capture(error).Throw();
         }
 
         static readonly List<JobRecord> s_Synced = new List<JobRecord>();
+        static int s_HelpWalk;
+
+        /// <summary>Marks <paramref name="target"/> and the jobs it waits for, not yet executed, as those Complete may run (JobGraph.Help).</summary>
+        static int MarkWaitedFor(JobRecord target)
+        {
+            int walk = ++s_HelpWalk;
+            if (walk == 0) walk = ++s_HelpWalk; // 0 is the workers' "any"
+            s_Stack.Clear();
+            target.HelpWalk = walk;
+            s_Stack.Push(target);
+            while (s_Stack.Count > 0)
+            {
+                JobRecord r = s_Stack.Pop();
+                for (int d = 0; d < r.DependencyCount; d++) MarkWaitedFor(r.Dependencies[d], walk);
+                for (int f = 0; f < r.FenceCount; f++) MarkWaitedFor(r.FencedBy[f], walk);
+            }
+            return walk;
+        }
+
+        static void MarkWaitedFor(JobHandle h, int walk)
+        {
+            if (!IsLive(h) || h.m_Record.HelpWalk == walk || Volatile.Read(ref h.m_Record.Executed)) return;
+            h.m_Record.HelpWalk = walk;
+            s_Stack.Push(h.m_Record);
+        }
 
         /// <summary>Whether <paramref name="job"/> (not yet synced) is among the dependencies of <paramref name="record"/>, directly or not.</summary>
         internal static bool DependsOn(JobRecord record, JobRecord job)

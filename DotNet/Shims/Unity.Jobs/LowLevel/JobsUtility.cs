@@ -19,6 +19,7 @@ namespace Unity.Jobs.LowLevel.Unsafe
                 if (value < 0 || value > JobWorkerMaximumCount)
                     throw new ArgumentOutOfRangeException(nameof(value), value, $"JobWorkerCount must be in [0, {JobWorkerMaximumCount}]");
                 s_WorkerCount = value;
+                JobGraph.WorkerCountChanged();
             }
         }
 

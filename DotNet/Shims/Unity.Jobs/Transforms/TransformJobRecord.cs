@@ -22,7 +22,7 @@ namespace Unity.Jobs
     /// counting sort over the roots, found with a stamp on each root, so nothing is allocated once the record's buffers
     /// are large enough), for a read-only job every entry. Pooled per job type, like the other records.
     /// </summary>
-    sealed class TransformJobRecord<T> : JobRecord<T>, IBatchedJob, ITransformFence where T : struct, IJobParallelForTransform
+    sealed class TransformJobRecord<T> : JobRecord<T>, ITransformFence where T : struct, IJobParallelForTransform
     {
         static readonly Stack<TransformJobRecord<T>> s_Pool = new Stack<TransformJobRecord<T>>();
 
@@ -46,6 +46,8 @@ namespace Unity.Jobs
             record.m_ReadOnly = readOnly;
             if (readOnly) record.TakeArrayOrder(array, batchSize);
             else record.TakeHierarchyOrder(array);
+            // Run reads the hierarchies here and now: like any main-thread access, it waits for the jobs writing them.
+            if (isRun) for (int r = 0; r < record.m_RootCount; r++) record.m_Roots[r].Fence(false);
             JobHandle handle = JobScheduler.Schedule(record, dependsOn, isRun); // on failure the record went back to the pool
             if (!isRun && record.m_RootCount > 0)
             {
@@ -149,18 +151,12 @@ namespace Unity.Jobs
 
         internal override void Execute()
         {
-            if (m_BatchCount == 0) return;
-            if (IsRun) for (int b = 0; b < m_BatchCount; b++) ExecuteBatch(b);
-            else JobWorkers.Run(this, m_BatchCount);
+            for (int b = 0; b < m_BatchCount; b++) ExecuteBatch(b);
         }
 
-        internal override int UnitCount => IsRun ? (m_BatchCount > 0 ? 1 : 0) : m_BatchCount;
+        internal override int UnitCount => m_BatchCount;
 
-        internal override void ExecuteUnit(int unit)
-        {
-            if (IsRun) for (int b = 0; b < m_BatchCount; b++) ExecuteBatch(b);
-            else ExecuteBatch(unit);
-        }
+        internal override void ExecuteUnit(int unit) => ExecuteBatch(unit);
 
         /// <summary>Runs batch <paramref name="batch"/> on its own copy of the job data, each Execute restricted to its index.</summary>
         public void ExecuteBatch(int batch)
