@@ -29,7 +29,9 @@ namespace OpenPbd.Solver
     /// <summary>
     /// Steps many simulations in one schedule: every member's substep jobs are scheduled before any is waited for, each
     /// member a chain of its own after no other's, so the members share the worker threads and the main thread waits
-    /// once per step. Members whose bounds, grown by the frame's motion, overlap form an island:
+    /// once per step. Island by island, the members' frames are begun, their contact pairs gathered and their jobs
+    /// scheduled and kicked (ScheduleBatchedJobs), so the workers start on the first islands while the main thread
+    /// prepares the next; every frame is ended after the one wait. Members whose bounds, grown by the frame's motion, overlap form an island:
     /// they step with the same substeps (the largest any of them asks for) and, after each Gauss-Seidel iteration, their
     /// candidate particle pairs are separated (<see cref="BodyContactsJob"/>, <see cref="Constraints.ParticleContactConstraint"/>),
     /// the path for collisions between bodies in different systems. The pairs are gathered once per frame on the main
@@ -88,16 +90,20 @@ namespace OpenPbd.Solver
             JobHandle all = default;
             try
             {
+                LastContactPairs = 0;
                 for (int k = 0; k < n; k++)
                 {
                     m_Handles[k] = default;
-                    steps.Add(members[k].Simulation.BeginStep(dt, m_Substeps[m_Island[k]]));
+                    steps.Add(default);
                 }
-                GatherPairs(members);
-                for (int k = 0; k < n; k++)
+                for (int root = 0; root < n; root++)
                 {
-                    if (m_Island[k] != k) continue; // scheduled with its island's root
-                    all = JobHandle.CombineDependencies(all, m_Size[k] == 1 ? members[k].Simulation.ScheduleSubsteps(default) : ScheduleIsland(members, k));
+                    if (m_Island[root] != root) continue; // begun and scheduled with its island's root
+                    for (int k = root; k < (m_Size[root] == 1 ? root + 1 : n); k++)
+                        if (m_Island[k] == root) steps[k] = members[k].Simulation.BeginStep(dt, m_Substeps[root]);
+                    GatherPairs(members, root);
+                    all = JobHandle.CombineDependencies(all, m_Size[root] == 1 ? members[root].Simulation.ScheduleSubsteps(default) : ScheduleIsland(members, root));
+                    JobHandle.ScheduleBatchedJobs(); // the workers start on this island while the main thread prepares the next
                 }
             }
             catch
@@ -109,7 +115,6 @@ namespace OpenPbd.Solver
                 EndAll(members, true); // its own failures give way to the one being rethrown
                 throw;
             }
-            JobHandle.ScheduleBatchedJobs();
             all.Complete();
             Exception failed = EndAll(members, false);
             if (failed != null) System.Runtime.ExceptionServices.ExceptionDispatchInfo.Capture(failed).Throw();
@@ -306,12 +311,12 @@ namespace OpenPbd.Solver
             if (ra != rb) m_Island[math.max(ra, rb)] = math.min(ra, rb);
         }
 
-        /// <summary>For each pair of members in contact: the particle pairs closer than their radii plus the frame's motion.</summary>
-        void GatherPairs(IReadOnlyList<WorldMember> members)
+        /// <summary>For each pair of members in contact in the island of <paramref name="root"/>: the particle pairs closer than their radii plus the frame's motion.</summary>
+        void GatherPairs(IReadOnlyList<WorldMember> members, int root)
         {
-            LastContactPairs = 0;
             foreach (var pair in m_Pairs)
             {
+                if (m_Island[pair.A] != root) continue;
                 WorldMember a = members[pair.A], b = members[pair.B];
                 VerletParticleSystem sa = a.Simulation.System, sb = b.Simulation.System;
                 float margin = Margin(a, b, pair.A, pair.B, a.Simulation.CurrentStep.SimulatedDt);
