@@ -154,7 +154,9 @@ namespace OpenPbd.Components
         /// <summary>
         /// Steps every enabled body whose update mode is <paramref name="mode"/> by <paramref name="dt"/> seconds, together
         /// (see the class summary). The component calls it; call it yourself only with the bodies' update method not
-        /// running. Does nothing for dt &lt;= 0; throws for an infinite dt or a mode that is not a SoftbodyUpdateMode.
+        /// running. Does nothing for dt &lt;= 0; throws for an infinite dt or a mode that is not a SoftbodyUpdateMode. When
+        /// bodies fail to schedule (<see cref="Solver.SimulationWorld.Step"/>), the others still step and end their frames,
+        /// then the first failure is rethrown.
         /// </summary>
         public static void Step(SoftbodyUpdateMode mode, float dt)
         {
@@ -195,15 +197,20 @@ namespace OpenPbd.Components
             if (s_Due.Count == 0) return;
             s_World ??= new SimulationWorld();
             s_Timer.Restart();
-            s_World.Step(s_Members, dt, s_Steps);
+            s_Steps.Clear();
+            System.Exception failed = null;
+            try { s_World.Step(s_Members, dt, s_Steps); }
+            catch (System.Exception e) { failed = e; } // one island's failure: the others stepped and end below
             double ms = s_Timer.Elapsed.TotalMilliseconds;
-            for (int k = 0; k < s_Due.Count; k++)
+            for (int k = 0; k < s_Due.Count && k < s_Steps.Count; k++)
             {
+                if (s_Steps[k].Substeps == 0) continue; // its frame was cancelled
                 try { s_Due[k].EndStep(s_Steps[k], ms); }
                 catch (System.Exception e) { Debug.LogException(e, s_Due[k]); } // an event handler's failure, that body's only
             }
             s_Due.Clear();
             s_Members.Clear();
+            if (failed != null) System.Runtime.ExceptionServices.ExceptionDispatchInfo.Capture(failed).Throw();
         }
     }
 }

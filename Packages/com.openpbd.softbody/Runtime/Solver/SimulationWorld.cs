@@ -78,7 +78,11 @@ namespace OpenPbd.Solver
 
         /// <summary>
         /// Steps every member by <paramref name="dt"/> seconds (see the class summary) and writes each member's
-        /// <see cref="FrameStep"/> to <paramref name="steps"/> (cleared first) in the members' order.
+        /// <see cref="FrameStep"/> to <paramref name="steps"/> (cleared first) in the members' order. A failure in one island
+        /// (a member's BeginStep, its pairs or its scheduling: a bad collider, a job left holding an array) cancels that
+        /// island's frames only, and a failure at the end of a member's frame (a StickBroken handler, a solver's EndFrame)
+        /// that member's; the others step, and the first failure is rethrown once every frame ended. A cancelled member's
+        /// step is left default (<see cref="FrameStep.Substeps"/> 0): when Step throws, those with substeps did step.
         /// </summary>
         public void Step(IReadOnlyList<WorldMember> members, float dt, List<FrameStep> steps)
         {
@@ -87,60 +91,68 @@ namespace OpenPbd.Solver
             steps.Clear();
             Grow(n);
             FindIslands(members, dt);
-            JobHandle all = default;
-            try
+            LastContactPairs = 0;
+            for (int k = 0; k < n; k++)
             {
-                LastContactPairs = 0;
-                for (int k = 0; k < n; k++)
+                m_Handles[k] = default;
+                steps.Add(default);
+            }
+            JobHandle all = default;
+            Exception failed = null;
+            for (int root = 0; root < n; root++)
+            {
+                if (m_Island[root] != root) continue; // begun and scheduled with its island's root
+                try
                 {
-                    m_Handles[k] = default;
-                    steps.Add(default);
-                }
-                for (int root = 0; root < n; root++)
-                {
-                    if (m_Island[root] != root) continue; // begun and scheduled with its island's root
-                    for (int k = root; k < (m_Size[root] == 1 ? root + 1 : n); k++)
+                    for (int k = root; k < IslandEnd(root, n); k++)
                         if (m_Island[k] == root) steps[k] = members[k].Simulation.BeginStep(dt, m_Substeps[root]);
                     GatherPairs(members, root);
                     all = JobHandle.CombineDependencies(all, m_Size[root] == 1 ? members[root].Simulation.ScheduleSubsteps(default) : ScheduleIsland(members, root));
                     JobHandle.ScheduleBatchedJobs(); // the workers start on this island while the main thread prepares the next
                 }
-            }
-            catch
-            {
-                // A failure while scheduling (a bad collider, a job left holding an array): finish what was scheduled, end
-                // the frames scheduled whole (their jobs ran) and cancel the others, so one error does not stop the scene.
-                all.Complete();
-                for (int k = 0; k < n; k++) m_Handles[k].Complete();
-                EndAll(members, true); // its own failures give way to the one being rethrown
-                throw;
+                catch (Exception e)
+                {
+                    failed ??= e;
+                    CancelIsland(members, root, steps);
+                }
             }
             all.Complete();
-            Exception failed = EndAll(members, false);
-            if (failed != null) System.Runtime.ExceptionServices.ExceptionDispatchInfo.Capture(failed).Throw();
+            Exception ended = EndAll(members, steps);
+            if ((failed ?? ended) != null) System.Runtime.ExceptionServices.ExceptionDispatchInfo.Capture(failed ?? ended).Throw();
+        }
+
+        /// <summary>One past the last of the <paramref name="n"/> members that may be in the island of <paramref name="root"/> (its lowest member).</summary>
+        int IslandEnd(int root, int n) => m_Size[root] == 1 ? root + 1 : n;
+
+        /// <summary>The island of <paramref name="root"/> failed to begin or schedule: completes what it scheduled and cancels its frames.</summary>
+        void CancelIsland(IReadOnlyList<WorldMember> members, int root, List<FrameStep> steps)
+        {
+            for (int k = root; k < IslandEnd(root, members.Count); k++)
+            {
+                if (m_Island[k] != root) continue;
+                m_Handles[k].Complete(); // the contact jobs between members; each simulation completes its own
+                members[k].Simulation.CancelStep();
+                steps[k] = default;
+            }
         }
 
         /// <summary>
-        /// Ends every member's frame (cancels it when <paramref name="cancelPartial"/> and not all its substeps were
-        /// scheduled), each one even when another throws (a StickBroken handler, a solver's EndFrame); returns the first
-        /// exception, or null.
+        /// Ends every member's frame still begun, each one even when another throws; a member whose end throws is
+        /// cancelled (its step left default). Returns the first exception, or null.
         /// </summary>
-        static Exception EndAll(IReadOnlyList<WorldMember> members, bool cancelPartial)
+        static Exception EndAll(IReadOnlyList<WorldMember> members, List<FrameStep> steps)
         {
             Exception first = null;
             for (int k = 0; k < members.Count; k++)
             {
                 var sim = members[k].Simulation;
-                try
-                {
-                    if (!sim.IsStepping) continue;
-                    if (cancelPartial && sim.ScheduledSubsteps != sim.CurrentStep.Substeps) sim.CancelStep();
-                    else sim.EndStep();
-                }
+                if (!sim.IsStepping) continue;
+                try { sim.EndStep(); }
                 catch (Exception e)
                 {
                     first ??= e;
                     if (sim.IsStepping) sim.CancelStep();
+                    steps[k] = default;
                 }
             }
             return first;

@@ -222,6 +222,23 @@ namespace OpenPbd.Editor.Tests.Solver
             Assert.That(a.Frame, Is.EqualTo(1), "a's jobs ran whole: its frame is ended (time advanced, forces cleared)");
             Assert.That(b.Frame, Is.EqualTo(1));
             Assert.That(c.Frame, Is.EqualTo(0), "c's frame was cancelled");
+            Assert.That(m_Steps[2].Substeps, Is.EqualTo(0), "its step left default");
+            Assert.That(a.IsStepping || b.IsStepping || c.IsStepping, Is.False);
+        }
+
+        [Test]
+        public void ABodyThatCannotBeginItsFrameCancelsItsIslandOnly()
+        {
+            var a = Ball(new float3(0f, 0f, 0f), float3.zero);
+            var b = Ball(new float3(10f, 0f, 0f), float3.zero);
+            var c = Ball(new float3(20f, 0f, 0f), float3.zero);
+            b.BeginStep(1f / 60f); // a frame already begun: the world's BeginStep throws for b
+            var members = new List<WorldMember> { Member(a), Member(b), Member(c) };
+            var e = Assert.Throws<InvalidOperationException>(() => m_World.Step(members, 1f / 60f, m_Steps));
+            StringAssert.Contains("BeginStep was called twice", e.Message);
+            Assert.That(new[] { a.Frame, b.Frame, c.Frame }, Is.EqualTo(new[] { 1, 0, 1 }), "the bodies before and after b stepped");
+            Assert.That(m_Steps[1].Substeps, Is.EqualTo(0), "b's step is left default");
+            Assert.That(m_Steps[0].Substeps * m_Steps[2].Substeps, Is.GreaterThan(0));
             Assert.That(a.IsStepping || b.IsStepping || c.IsStepping, Is.False);
         }
 
@@ -236,10 +253,12 @@ namespace OpenPbd.Editor.Tests.Solver
             Assert.That(b.IsStepping, Is.False, "b's frame was ended although a's threw first");
             Assert.That(b.Frame, Is.EqualTo(1));
             Assert.That(a.IsStepping, Is.False);
+            Assert.That(m_Steps[0].Substeps, Is.EqualTo(0), "a's frame was cancelled: its step left default");
+            Assert.That(m_Steps[1].Substeps, Is.GreaterThan(0));
         }
 
         [Test]
-        public void AFailureWhileSchedulingLeavesEveryBodyReadyToStepAgain()
+        public void AFailureWhileSchedulingCancelsItsIslandOnlyAndLeavesItReadyToStepAgain()
         {
             var a = Ball(new float3(-0.11f, 0f, 0f), new float3(1f, 0f, 0f)); // a and b in contact: an island
             var b = Ball(new float3(0.11f, 0f, 0f), new float3(-1f, 0f, 0f));
@@ -251,12 +270,15 @@ namespace OpenPbd.Editor.Tests.Solver
             foreach (var sim in new[] { a, b, c })
             {
                 Assert.That(sim.IsStepping, Is.False, "no frame left begun");
-                Assert.That(sim.Frame, Is.EqualTo(0), "no frame counted");
                 Assert.That(math.all(math.isfinite(sim.System.Positions[0])), Is.True, "its arrays are the main thread's again (jobs completed)");
             }
+            Assert.That(a.Frame + b.Frame, Is.EqualTo(0), "the failing island's frames are cancelled");
+            Assert.That(m_Steps[0].Substeps + m_Steps[1].Substeps, Is.EqualTo(0), "their steps left default");
+            Assert.That(c.Frame, Is.EqualTo(1), "the island after it steps");
+            Assert.That(m_Steps[2].Substeps, Is.GreaterThan(0));
             failing.Throw = false;
             m_World.Step(members, 1f / 60f, m_Steps);
-            Assert.That(a.Frame + b.Frame + c.Frame, Is.EqualTo(3), "each steps again");
+            Assert.That(new[] { a.Frame, b.Frame, c.Frame }, Is.EqualTo(new[] { 1, 1, 2 }), "each steps again");
 
             var alone = Ball(float3.zero, float3.zero);
             var failingAlone = new FailingSolver();

@@ -88,6 +88,42 @@ namespace OpenPbd.Tests.Components
             if (world) Assert.That(SoftbodyWorld.LastSteppedBodies, Is.EqualTo(5), "all five in the world's last step");
         }
 
+        /// <summary>A solver whose scheduling fails while <see cref="Throw"/> is set (a stand-in for a bad collider).</summary>
+        sealed class FailingSolver : Solver.IConstraintSolver
+        {
+            public bool Throw = true;
+            public void BeginFrame(Dynamics.VerletParticleSystem system, float frameDt) { }
+            public Unity.Jobs.JobHandle Schedule(Dynamics.VerletParticleSystem system, in Solver.SubstepContext context, Unity.Jobs.JobHandle dependsOn) =>
+                Throw ? throw new System.InvalidOperationException("scheduling failed") : dependsOn;
+            public Unity.Jobs.JobHandle ScheduleVelocityPass(Dynamics.VerletParticleSystem system, in Solver.SubstepContext context, Unity.Jobs.JobHandle dependsOn) => dependsOn;
+            public void EndFrame(Dynamics.VerletParticleSystem system, float frameDt) { }
+        }
+
+        [UnityTest]
+        public IEnumerator ABodyThatFailsToScheduleStopsItselfOnlyAndTheOthersEndTheirSteps()
+        {
+            var bodies = new List<Softbody>();
+            for (int k = 0; k < 3; k++) bodies.Add(m_Scene.Cube(new Vector3(3f * k, 2f, 0f), 0.5f, 0.125f, 1e-6f, Settings()));
+            yield return SoftbodyScene.FixedSteps(1);
+            var failing = new FailingSolver();
+            bodies[1].Simulation.AddConstraintSolver(failing);
+            var frames = new List<int>();
+            foreach (var b in bodies) frames.Add(b.Simulation.Frame);
+            for (int f = 0; f < 3; f++) LogAssert.Expect(LogType.Exception, "InvalidOperationException: scheduling failed");
+            yield return SoftbodyScene.FixedSteps(3);
+            Assert.That(bodies[1].Simulation.Frame, Is.EqualTo(frames[1]), "the failing body's frames are cancelled");
+            foreach (int k in new[] { 0, 2 })
+            {
+                Assert.That(bodies[k].Simulation.Frame, Is.EqualTo(frames[k] + 3), $"body {k} steps beside it");
+                var particles = bodies[k].Particles;
+                var expected = Solver.SleepPolicy.Bounds(particles.Positions.AsReadOnly(), particles.Radii.AsReadOnly(), bodies[k].settings.ToCollisionSettings().DefaultRadius, particles.Origin);
+                Assert.That(bodies[k].WorldBounds.Min, Is.EqualTo(expected.Min), $"body {k}: its component ended the step (its bounds are this step's)");
+            }
+            failing.Throw = false;
+            yield return SoftbodyScene.FixedSteps(1);
+            Assert.That(bodies[1].Simulation.Frame, Is.EqualTo(frames[1] + 1), "and steps again once it can");
+        }
+
         [UnityTest]
         public IEnumerator SleepingBodiesAreLeftOutOfTheSchedule()
         {
