@@ -119,6 +119,20 @@ namespace OpenPbd.Shims.Tests
             Assert.That(a[1], Is.Not.EqualTo(Thread.CurrentThread.ManagedThreadId));
         }
 
+        [Test]
+        public void CompletingAnAlreadyCompletedHandleStillKicksTheBatch()
+        {
+            using var a = new NativeArray<int>(2, Allocator.Persistent);
+            using var b = new NativeArray<int>(1, Allocator.Persistent);
+            JobHandle done = new AddJob { Values = b, Amount = 1 }.Schedule();
+            done.Complete();
+            JobHandle queued = new RendezvousJob { Side = 0, Met = a }.Schedule();
+            done.Complete(); // Unity's Complete calls ScheduleBatchedJobsAndComplete for any handle it ever named
+            bool met = Rendezvous(1);
+            queued.Complete();
+            Assert.That(met, Is.True, "the queued job was started by the second Complete");
+        }
+
         struct ThrowAfterJob : IJob
         {
             public int Id;

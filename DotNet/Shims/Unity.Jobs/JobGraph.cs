@@ -48,12 +48,18 @@ namespace Unity.Jobs
 
         /// <summary>
         /// Adds <paramref name="records"/>[0, count) (scheduled, in sequence order) to the graph (main thread) and wakes the
-        /// workers when <paramref name="wake"/>; Complete's kick does not: its main thread takes the first ready unit and
-        /// wakes them only for the rest (<see cref="Help"/>), so a job the main thread runs at once costs no worker wake-up.
+        /// workers when <paramref name="wake"/>. Complete's kick does not: its main thread takes the first unit it may run
+        /// and wakes them when more is ready, before it sleeps, or when it returns (<see cref="Help"/>), so a job the main
+        /// thread runs at once costs no worker wake-up.
         /// </summary>
         internal static void Kick(JobRecord[] records, int count, bool wake)
         {
-            if (count == 0) return;
+            if (JobsUtility.JobWorkerCount > 0) EnsureWorkers();
+            if (count == 0)
+            {
+                if (wake) WakeForReady();
+                return;
+            }
             List<JobRecord> push = Scratch();
             for (int i = 0; i < count; i++)
             {
@@ -72,7 +78,13 @@ namespace Unity.Jobs
                 if (Interlocked.Decrement(ref r.Pending) == 0) Ready(r, push);
             }
             Push(push, wake);
-            if (JobsUtility.JobWorkerCount > 0) EnsureWorkers();
+        }
+
+        /// <summary>Wakes the sleeping threads when ready jobs wait (jobs pushed by a kick that woke nobody).</summary>
+        static void WakeForReady()
+        {
+            if (Volatile.Read(ref s_ReadyCount) > 0)
+                lock (s_Lock) if (s_ReadyCount > 0 && s_Sleeping > 0) Monitor.PulseAll(s_Lock);
         }
 
         /// <summary>Makes <paramref name="dependent"/> wait for <paramref name="job"/> unless it already finished.</summary>
@@ -122,12 +134,7 @@ namespace Unity.Jobs
         internal static void Help(JobRecord target, int walk)
         {
             try { HelpUntil(target, walk); }
-            finally
-            {
-                // Ready jobs left (Complete's kick woke no worker): the workers start on them now.
-                if (Volatile.Read(ref s_ReadyCount) > 0)
-                    lock (s_Lock) if (s_ReadyCount > 0 && s_Sleeping > 0) Monitor.PulseAll(s_Lock);
-            }
+            finally { WakeForReady(); } // ready jobs left (Complete's kick woke no worker): the workers start on them now
         }
 
         static void HelpUntil(JobRecord target, int walk)
@@ -143,6 +150,7 @@ namespace Unity.Jobs
                     int found;
                     while ((found = FindReady(walk)) < 0 && !Volatile.Read(ref target.Executed))
                     {
+                        if (s_ReadyCount > 0 && s_Sleeping > 0) Monitor.PulseAll(s_Lock); // what it may not run is the workers'
                         s_Sleeping++;
                         Monitor.Wait(s_Lock);
                         s_Sleeping--;
@@ -316,8 +324,8 @@ namespace Unity.Jobs
         /// <summary>Wakes the workers after JobWorkerCount changed (a worker sleeps while its index is not below it).</summary>
         internal static void WorkerCountChanged()
         {
-            if (s_Workers == null) return;
-            lock (s_Lock) Monitor.PulseAll(s_Lock);
+            if (JobsUtility.JobWorkerCount > 0) EnsureWorkers();
+            if (s_Workers != null) lock (s_Lock) Monitor.PulseAll(s_Lock);
         }
 
         static void EnsureWorkers()

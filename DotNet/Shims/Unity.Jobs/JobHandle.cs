@@ -18,7 +18,7 @@ namespace Unity.Jobs
 
         public void Complete() => JobScheduler.Complete(this);
 
-        /// <summary>Starts every scheduled job on the worker threads and returns at once (see JobScheduler).</summary>
+        /// <summary>Starts every scheduled job on the worker threads and returns at once; with no worker they wait for a Complete (see JobScheduler).</summary>
         public static void ScheduleBatchedJobs() => JobScheduler.Kick();
 
         public static void CompleteAll(ref JobHandle job0, ref JobHandle job1)

@@ -15,8 +15,9 @@ namespace Unity.Jobs
     /// (which is what makes jobs that may run at the same time free of conflicts), and until the job is completed the main
     /// thread may not touch what it writes, nor write what it reads. Schedule, Complete and Run are main-thread calls
     /// (calling them from inside a job, on any thread, throws); none allocates once the record pools are warm. An exception
-    /// a scheduled job throws is logged with Debug.LogException on the main thread, at its next Complete, IsCompleted or
-    /// ScheduleBatchedJobs, in schedule order (Unity logs it from the job system), and its dependents still run, as in
+    /// a scheduled job throws is logged with Debug.LogException on the main thread at the next Complete, IsCompleted or
+    /// ScheduleBatchedJobs after it failed (those pending at one call in schedule order; Unity logs it from the job
+    /// system), and its dependents still run, as in
     /// Unity; Run executes on the calling thread at once and lets it propagate. A job struct holding a reference-type field
     /// is refused, as Unity's job reflection refuses it.
     /// </summary>
@@ -104,14 +105,20 @@ namespace Unity.Jobs
         /// of jobs already executed. A kick from inside a job starts nothing: Schedule is refused there, so the thread has
         /// no batch of its own (the main thread's is kicked by its next Complete, IsCompleted or ScheduleBatchedJobs).
         /// </summary>
-        internal static void Kick(bool wake = true)
+        internal static void Kick()
         {
             if (t_InJob) return;
+            KickBatch(true);
+            LogFailures();
+        }
+
+        /// <summary>Hands the batch to the graph, waking the workers when <paramref name="wake"/> (see JobGraph.Kick).</summary>
+        static void KickBatch(bool wake)
+        {
             int queued = s_Queued;
             s_Queued = 0;
             JobGraph.Kick(s_Queue, queued, wake);
             Array.Clear(s_Queue, 0, queued);
-            LogFailures();
         }
 
         /// <summary>Logs the failures of executed jobs, in schedule order; a log handler that throws leaves the rest for the next call.</summary>
@@ -134,10 +141,15 @@ namespace Unity.Jobs
         internal static void Complete(JobHandle h)
         {
             CheckMainThread();
-            if (!IsLive(h)) return;
+            if (h.m_Record == null) return; // Unity: a default handle (jobGroup 0) returns before the kick
+            if (!IsLive(h))
+            {
+                Kick(); // completed before: still kicks the batch, as ScheduleBatchedJobsAndComplete does
+                return;
+            }
             if (!h.m_Record.IsRun)
             {
-                Kick(false); // the main thread takes the first ready unit itself (see JobGraph.Kick)
+                KickBatch(false); // the main thread takes the first unit itself (see JobGraph.Kick); failures logged below
                 JobGraph.Help(h.m_Record, MarkWaitedFor(h.m_Record));
             }
             Exception error = null;
@@ -165,7 +177,8 @@ namespace Unity.Jobs
             // Its dependencies are closed (finished) but may still be in their finisher's last touches: wait for Executed.
             foreach (var r in synced)
             {
-                while (!Volatile.Read(ref r.Executed)) Thread.SpinWait(1);
+                var spin = new SpinWait();
+                while (!Volatile.Read(ref r.Executed)) spin.SpinOnce();
                 r.Sync();
             }
             synced.Clear();
