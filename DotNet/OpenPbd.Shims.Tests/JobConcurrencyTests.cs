@@ -263,7 +263,7 @@ namespace OpenPbd.Shims.Tests
         [Test]
         public void ALogHandlerThatThrowsLeavesTheQueueWhole([Values(0, 1)] int workers)
         {
-            JobsUtility.JobWorkerCount = workers; // 0: the window runs in order here; 1: as a graph
+            JobsUtility.JobWorkerCount = workers; // 0: the main thread runs both in Complete; 1: a worker may run one
             using var after = new NativeArray<int>(1, Allocator.Persistent);
             Application.LogCallback throwing = (text, stack, type) => { if (text.Contains("concurrent boom")) throw new ApplicationException("handler"); };
             Application.logMessageReceived += throwing;

@@ -85,10 +85,14 @@ namespace OpenPbd.Shims.Tests
             Assert.That(e.Message, Is.EqualTo("The previously scheduled job JobSafetyTests:Fill writes to the Unity.Collections.NativeArray`1[System.Int32] Fill.Values. " +
                 "You must call JobHandle.Complete() on the job JobSafetyTests:Fill, before you can read from the Unity.Collections.NativeArray`1[System.Int32] safely."));
             int workers = JobsUtility.JobWorkerCount;
-            JobsUtility.JobWorkerCount = JobsUtility.JobWorkerMaximumCount;
-            JobHandle.ScheduleBatchedJobs();
-            bool ran = System.Threading.SpinWait.SpinUntil(() => h.IsCompleted, 5000);
-            JobsUtility.JobWorkerCount = workers;
+            bool ran;
+            try
+            {
+                JobsUtility.JobWorkerCount = JobsUtility.JobWorkerMaximumCount;
+                JobHandle.ScheduleBatchedJobs();
+                ran = System.Threading.SpinWait.SpinUntil(() => h.IsCompleted, 5000);
+            }
+            finally { JobsUtility.JobWorkerCount = workers; }
             Assert.That(ran, Is.True, "the job ran on a worker");
             Assert.Throws<InvalidOperationException>(() => values[0] = 1, "but only Complete gives the array back");
             Assert.Throws<InvalidOperationException>(() => values.Dispose(), "nor may it be deallocated");

@@ -282,7 +282,7 @@ namespace OpenPbd.Shims.Tests
             }
         }
 
-        [Test]
+        [Test, Timeout(30000)] // a Complete that cannot run what it waits for hangs: fail instead
         public void TwoJobsWritingOneHierarchyRunInKickOrderAndCompletingTheSecondRunsTheFirst([Values(0, 1)] int workers)
         {
             // No dependency between them (two arrays over one hierarchy): the hierarchy's fence orders them.

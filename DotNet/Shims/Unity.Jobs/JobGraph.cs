@@ -40,9 +40,9 @@ namespace Unity.Jobs
         // Main thread only: the kicked transform jobs that may still run (for the fences).
         static readonly List<(JobRecord Record, int Version)> s_Transforms = new List<(JobRecord, int)>();
 
-        // Per thread: ready records to push, and empty records being finished.
+        // Per thread: ready records to push, and records being closed.
         [ThreadStatic] static List<JobRecord> t_Push;
-        [ThreadStatic] static Stack<JobRecord> t_Empty;
+        [ThreadStatic] static Stack<JobRecord> t_Closing;
 
         static Thread[] s_Workers;
 
@@ -84,7 +84,13 @@ namespace Unity.Jobs
         static void WakeForReady()
         {
             if (Volatile.Read(ref s_ReadyCount) > 0)
-                lock (s_Lock) if (s_ReadyCount > 0 && s_Sleeping > 0) Monitor.PulseAll(s_Lock);
+                lock (s_Lock) WakeIfReady();
+        }
+
+        /// <summary>Under s_Lock: wakes the sleeping threads if any job is ready.</summary>
+        static void WakeIfReady()
+        {
+            if (s_ReadyCount > 0 && s_Sleeping > 0) Monitor.PulseAll(s_Lock);
         }
 
         /// <summary>Makes <paramref name="dependent"/> wait for <paramref name="job"/> unless it already finished.</summary>
@@ -123,7 +129,7 @@ namespace Unity.Jobs
         static void Ready(JobRecord r, List<JobRecord> push)
         {
             if (r.Units > 0) push.Add(r);
-            else FinishEmpty(r, push);
+            else Close(r, push, false, 0);
         }
 
         /// <summary>
@@ -150,7 +156,7 @@ namespace Unity.Jobs
                     int found;
                     while ((found = FindReady(walk)) < 0 && !Volatile.Read(ref target.Executed))
                     {
-                        if (s_ReadyCount > 0 && s_Sleeping > 0) Monitor.PulseAll(s_Lock); // what it may not run is the workers'
+                        WakeIfReady(); // what it may not run is the workers'
                         s_Sleeping++;
                         Monitor.Wait(s_Lock);
                         s_Sleeping--;
@@ -158,7 +164,7 @@ namespace Unity.Jobs
                     s_MainWaiting = false;
                     if (Volatile.Read(ref target.Executed)) return;
                     r = Claim(found, out unit);
-                    if (s_ReadyCount > 0 && s_Sleeping > 0) Monitor.PulseAll(s_Lock); // the rest is the workers'
+                    WakeIfReady(); // the rest is the workers'
                 }
                 JobScheduler.t_InJob = true;
                 try { Run(r, unit, target, walk); }
@@ -226,41 +232,31 @@ namespace Unity.Jobs
         }
 
         /// <summary>
-        /// <paramref name="r"/>'s work is done: frees its containers, closes it, readies its dependents (claiming the first
-        /// one-unit one, marked <paramref name="walk"/> unless it is 0, for this thread when <paramref name="chain"/>), and sets
-        /// Executed. Returns the claimed record, or null.
+        /// <paramref name="r"/>'s work is done: <see cref="Close"/>s it, then adds its dependents that became ready to the
+        /// heap. Returns the dependent it claimed for this thread, or null.
         /// </summary>
         static JobRecord Finish(JobRecord r, bool chain, int walk)
         {
-            try { r.DeallocateContainers(); }
-            catch (Exception e) { Interlocked.CompareExchange(ref r.JobError, e, null); }
-            lock (r) r.Closed = true;
             List<JobRecord> push = Scratch();
-            JobRecord next = null;
-            for (int d = 0; d < r.DependentCount; d++)
-            {
-                JobRecord dependent = r.Dependents[d];
-                if (Interlocked.Decrement(ref dependent.Pending) != 0) continue;
-                if (chain && next == null && dependent.Units == 1 && (walk == 0 || dependent.HelpWalk == walk))
-                {
-                    dependent.UnitsClaimed = 1; // no other thread can reach it: it was in no heap
-                    next = dependent;
-                }
-                else Ready(dependent, push);
-            }
-            Done(r);
+            JobRecord next = Close(r, push, chain, walk);
             Push(push, true);
             return next;
         }
 
-        /// <summary>A record with no work became ready: it finishes at once, and so on down its dependents that have none.</summary>
-        static void FinishEmpty(JobRecord first, List<JobRecord> push)
+        /// <summary>
+        /// Frees <paramref name="first"/>'s containers, closes it (no dependent can be added after), readies its dependents
+        /// and sets Executed (<see cref="Done"/>); a dependent with no work is closed in turn, one with work goes to
+        /// <paramref name="push"/>, except the first one-unit one (marked <paramref name="walk"/> unless it is 0), which
+        /// this thread claims when <paramref name="chain"/>. Returns the claimed record, or null.
+        /// </summary>
+        static JobRecord Close(JobRecord first, List<JobRecord> push, bool chain, int walk)
         {
-            Stack<JobRecord> empty = t_Empty ??= new Stack<JobRecord>();
-            empty.Push(first);
-            while (empty.Count > 0)
+            Stack<JobRecord> closing = t_Closing ??= new Stack<JobRecord>();
+            closing.Push(first);
+            JobRecord next = null;
+            while (closing.Count > 0)
             {
-                JobRecord r = empty.Pop();
+                JobRecord r = closing.Pop();
                 try { r.DeallocateContainers(); }
                 catch (Exception e) { Interlocked.CompareExchange(ref r.JobError, e, null); }
                 lock (r) r.Closed = true;
@@ -268,11 +264,17 @@ namespace Unity.Jobs
                 {
                     JobRecord dependent = r.Dependents[d];
                     if (Interlocked.Decrement(ref dependent.Pending) != 0) continue;
-                    if (dependent.Units > 0) push.Add(dependent);
-                    else empty.Push(dependent);
+                    if (dependent.Units == 0) closing.Push(dependent);
+                    else if (chain && next == null && dependent.Units == 1 && (walk == 0 || dependent.HelpWalk == walk))
+                    {
+                        dependent.UnitsClaimed = 1; // no other thread can reach it: it was in no heap
+                        next = dependent;
+                    }
+                    else push.Add(dependent);
                 }
                 Done(r);
             }
+            return next;
         }
 
         /// <summary>The closed record's last touches: its dependents forgotten, its failure kept for the main thread, then Executed.</summary>
@@ -342,15 +344,7 @@ namespace Unity.Jobs
         static void HeapPush(JobRecord r)
         {
             if (s_ReadyCount == s_Ready.Length) Array.Resize(ref s_Ready, s_Ready.Length * 2);
-            int i = s_ReadyCount++;
-            while (i > 0)
-            {
-                int parent = (i - 1) >> 1;
-                if (s_Ready[parent].Sequence <= r.Sequence) break;
-                s_Ready[i] = s_Ready[parent];
-                i = parent;
-            }
-            s_Ready[i] = r;
+            SiftUp(s_ReadyCount++, r);
         }
 
         /// <summary>Removes the heap's entry at <paramref name="index"/>: the last entry takes its place and sifts down, then up.</summary>
@@ -369,14 +363,20 @@ namespace Unity.Jobs
                 s_Ready[i] = s_Ready[child];
                 i = child;
             }
+            SiftUp(i, last);
+        }
+
+        /// <summary>Places <paramref name="r"/> at the hole <paramref name="i"/> or above it, moving larger parents down.</summary>
+        static void SiftUp(int i, JobRecord r)
+        {
             while (i > 0)
             {
                 int parent = (i - 1) >> 1;
-                if (s_Ready[parent].Sequence <= last.Sequence) break;
+                if (s_Ready[parent].Sequence <= r.Sequence) break;
                 s_Ready[i] = s_Ready[parent];
                 i = parent;
             }
-            s_Ready[i] = last;
+            s_Ready[i] = r;
         }
     }
 }

@@ -28,7 +28,8 @@ namespace UnityEngine.Jobs
     /// The order is taken at Schedule. As Unity's bindings do (PatchBufferMinMaxRanges(..., userIndex, 1)), each Execute
     /// may touch the restricted containers of the job only at its own index. Until the job is completed, main-thread
     /// access to the pose of a hierarchy it uses completes it first (see the Transform shim), as Unity's transform
-    /// fences do; the shim runs scheduled jobs one after another, so two transform jobs never overlap.
+    /// fences do; two transform jobs sharing a hierarchy, one of them writing it, run one after the other, in kick order
+    /// (see JobGraph).
     /// </summary>
     public static class IJobParallelForTransformExtensions
     {
