@@ -154,9 +154,9 @@ namespace OpenPbd.Components
         /// <summary>
         /// Steps every enabled body whose update mode is <paramref name="mode"/> by <paramref name="dt"/> seconds, together
         /// (see the class summary). The component calls it; call it yourself only with the bodies' update method not
-        /// running. Does nothing for dt &lt;= 0; throws for an infinite dt or a mode that is not a SoftbodyUpdateMode. When
-        /// bodies fail to schedule (<see cref="Solver.SimulationWorld.Step"/>), the others still step and end their frames,
-        /// then the first failure is rethrown.
+        /// running. Does nothing for dt &lt;= 0; throws for an infinite dt or a mode that is not a SoftbodyUpdateMode. A
+        /// body's failure (a rebuild, a failure to schedule its jobs: <see cref="Solver.SimulationWorld.Step"/>, an event
+        /// handler) is logged, and the other bodies step and end their frames.
         /// </summary>
         public static void Step(SoftbodyUpdateMode mode, float dt)
         {
@@ -200,7 +200,7 @@ namespace OpenPbd.Components
             s_Steps.Clear();
             System.Exception failed = null;
             try { s_World.Step(s_Members, dt, s_Steps); }
-            catch (System.Exception e) { failed = e; } // one island's failure: the others stepped and end below
+            catch (System.Exception e) { failed = e; } // an island's failure: the others stepped and end below
             double ms = s_Timer.Elapsed.TotalMilliseconds;
             for (int k = 0; k < s_Due.Count && k < s_Steps.Count; k++)
             {
@@ -210,7 +210,8 @@ namespace OpenPbd.Components
             }
             s_Due.Clear();
             s_Members.Clear();
-            if (failed != null) System.Runtime.ExceptionServices.ExceptionDispatchInfo.Capture(failed).Throw();
+            if (failed is System.AggregateException several) foreach (var e in several.InnerExceptions) Debug.LogException(e);
+            else if (failed != null) Debug.LogException(failed);
         }
     }
 }

@@ -59,6 +59,7 @@ namespace OpenPbd.Solver
         FrameStep[] m_Plans = new FrameStep[0];
         int[] m_Island = new int[0], m_Substeps = new int[0], m_Size = new int[0];
         JobHandle[] m_Handles = new JobHandle[0];
+        readonly List<Exception> m_Failures = new List<Exception>();
 
         /// <summary>Pairs of members that were in contact in the last step.</summary>
         public int LastBodyPairs => m_Pairs.Count;
@@ -80,9 +81,10 @@ namespace OpenPbd.Solver
         /// Steps every member by <paramref name="dt"/> seconds (see the class summary) and writes each member's
         /// <see cref="FrameStep"/> to <paramref name="steps"/> (cleared first) in the members' order. A failure in one island
         /// (a member's BeginStep, its pairs or its scheduling: a bad collider, a job left holding an array) cancels that
-        /// island's frames only, and a failure at the end of a member's frame (a StickBroken handler, a solver's EndFrame)
-        /// that member's; the others step, and the first failure is rethrown once every frame ended. A cancelled member's
-        /// step is left default (<see cref="FrameStep.Substeps"/> 0): when Step throws, those with substeps did step.
+        /// island's frames only; the others step, and once every frame ended the failure is rethrown (several: an
+        /// <see cref="AggregateException"/> of them, in the members' order). A cancelled member's step is left default
+        /// (<see cref="FrameStep.Substeps"/> 0): when Step throws, those with substeps did step, including a member whose
+        /// end of frame threw after its substeps were committed (a StickBroken handler, a solver's EndFrame).
         /// </summary>
         public void Step(IReadOnlyList<WorldMember> members, float dt, List<FrameStep> steps)
         {
@@ -98,7 +100,7 @@ namespace OpenPbd.Solver
                 steps.Add(default);
             }
             JobHandle all = default;
-            Exception failed = null;
+            m_Failures.Clear();
             for (int root = 0; root < n; root++)
             {
                 if (m_Island[root] != root) continue; // begun and scheduled with its island's root
@@ -108,17 +110,23 @@ namespace OpenPbd.Solver
                         if (m_Island[k] == root) steps[k] = members[k].Simulation.BeginStep(dt, m_Substeps[root]);
                     GatherPairs(members, root);
                     all = JobHandle.CombineDependencies(all, m_Size[root] == 1 ? members[root].Simulation.ScheduleSubsteps(default) : ScheduleIsland(members, root));
-                    JobHandle.ScheduleBatchedJobs(); // the workers start on this island while the main thread prepares the next
                 }
                 catch (Exception e)
                 {
-                    failed ??= e;
+                    m_Failures.Add(e);
                     CancelIsland(members, root, steps);
+                    continue;
                 }
+                // The workers start on this island while the main thread prepares the next. Neither call throws in Unity; a
+                // log handler the job system calls may, and the jobs were handed over all the same.
+                try { JobHandle.ScheduleBatchedJobs(); }
+                catch (Exception e) { m_Failures.Add(e); }
             }
-            all.Complete();
-            Exception ended = EndAll(members, steps);
-            if ((failed ?? ended) != null) System.Runtime.ExceptionServices.ExceptionDispatchInfo.Capture(failed ?? ended).Throw();
+            try { all.Complete(); }
+            catch (Exception e) { m_Failures.Add(e); }
+            EndAll(members, steps);
+            if (m_Failures.Count == 1) System.Runtime.ExceptionServices.ExceptionDispatchInfo.Capture(m_Failures[0]).Throw();
+            if (m_Failures.Count > 1) throw new AggregateException(m_Failures);
         }
 
         /// <summary>One past the last of the <paramref name="n"/> members that may be in the island of <paramref name="root"/> (its lowest member).</summary>
@@ -137,12 +145,11 @@ namespace OpenPbd.Solver
         }
 
         /// <summary>
-        /// Ends every member's frame still begun, each one even when another throws; a member whose end throws is
-        /// cancelled (its step left default). Returns the first exception, or null.
+        /// Ends every member's frame still begun, each one even when another throws, keeping the exceptions; a member whose
+        /// end throws before its substeps are committed is cancelled (its step left default).
         /// </summary>
-        static Exception EndAll(IReadOnlyList<WorldMember> members, List<FrameStep> steps)
+        void EndAll(IReadOnlyList<WorldMember> members, List<FrameStep> steps)
         {
-            Exception first = null;
             for (int k = 0; k < members.Count; k++)
             {
                 var sim = members[k].Simulation;
@@ -150,12 +157,12 @@ namespace OpenPbd.Solver
                 try { sim.EndStep(); }
                 catch (Exception e)
                 {
-                    first ??= e;
-                    if (sim.IsStepping) sim.CancelStep();
+                    m_Failures.Add(e);
+                    if (!sim.IsStepping) continue; // it threw after its frame was committed: it stepped
+                    sim.CancelStep();
                     steps[k] = default;
                 }
             }
-            return first;
         }
 
         /// <summary>The island of <paramref name="root"/>: substep by substep, iteration by iteration, the contacts after each iteration.</summary>

@@ -243,6 +243,22 @@ namespace OpenPbd.Editor.Tests.Solver
         }
 
         [Test]
+        public void TwoIslandsFailingInOneStepAreBothReported()
+        {
+            var a = Ball(new float3(0f, 0f, 0f), float3.zero);
+            var b = Ball(new float3(10f, 0f, 0f), float3.zero);
+            var c = Ball(new float3(20f, 0f, 0f), float3.zero);
+            a.AddConstraintSolver(new FailingSolver());
+            c.BeginStep(1f / 60f); // the world's BeginStep throws for c
+            var members = new List<WorldMember> { Member(a), Member(b), Member(c) };
+            var e = Assert.Throws<AggregateException>(() => m_World.Step(members, 1f / 60f, m_Steps));
+            Assert.That(e.InnerExceptions.Count, Is.EqualTo(2));
+            StringAssert.Contains("scheduling failed", e.InnerExceptions[0].Message);
+            StringAssert.Contains("BeginStep was called twice", e.InnerExceptions[1].Message);
+            Assert.That(new[] { a.Frame, b.Frame, c.Frame }, Is.EqualTo(new[] { 0, 1, 0 }), "b, between them, stepped");
+        }
+
+        [Test]
         public void AFailureAtTheEndOfOneBodysFrameStillEndsEveryOtherFrame()
         {
             var a = Ball(new float3(0f, 0f, 0f), float3.zero);
@@ -253,7 +269,7 @@ namespace OpenPbd.Editor.Tests.Solver
             Assert.That(b.IsStepping, Is.False, "b's frame was ended although a's threw first");
             Assert.That(b.Frame, Is.EqualTo(1));
             Assert.That(a.IsStepping, Is.False);
-            Assert.That(m_Steps[0].Substeps, Is.EqualTo(0), "a's frame was cancelled: its step left default");
+            Assert.That(m_Steps[0].Substeps, Is.GreaterThan(0), "a's substeps were committed before its EndFrame threw: it stepped");
             Assert.That(m_Steps[1].Substeps, Is.GreaterThan(0));
         }
 
