@@ -226,12 +226,14 @@ namespace OpenPbd.Editor.Tests.Solver
             Assert.That(a.IsStepping || b.IsStepping || c.IsStepping, Is.False);
         }
 
+        /// <summary>Three balls at rest 10 m apart: three islands, stepped in this order.</summary>
+        (SoftbodySimulation, SoftbodySimulation, SoftbodySimulation) ThreeBallsApart() =>
+            (Ball(new float3(0f, 0f, 0f), float3.zero), Ball(new float3(10f, 0f, 0f), float3.zero), Ball(new float3(20f, 0f, 0f), float3.zero));
+
         [Test]
         public void ABodyThatCannotBeginItsFrameCancelsItsIslandOnly()
         {
-            var a = Ball(new float3(0f, 0f, 0f), float3.zero);
-            var b = Ball(new float3(10f, 0f, 0f), float3.zero);
-            var c = Ball(new float3(20f, 0f, 0f), float3.zero);
+            var (a, b, c) = ThreeBallsApart();
             b.BeginStep(1f / 60f); // a frame already begun: the world's BeginStep throws for b
             var members = new List<WorldMember> { Member(a), Member(b), Member(c) };
             var e = Assert.Throws<InvalidOperationException>(() => m_World.Step(members, 1f / 60f, m_Steps));
@@ -245,9 +247,7 @@ namespace OpenPbd.Editor.Tests.Solver
         [Test]
         public void TwoIslandsFailingInOneStepAreBothReported()
         {
-            var a = Ball(new float3(0f, 0f, 0f), float3.zero);
-            var b = Ball(new float3(10f, 0f, 0f), float3.zero);
-            var c = Ball(new float3(20f, 0f, 0f), float3.zero);
+            var (a, b, c) = ThreeBallsApart();
             a.AddConstraintSolver(new FailingSolver());
             c.BeginStep(1f / 60f); // the world's BeginStep throws for c
             var members = new List<WorldMember> { Member(a), Member(b), Member(c) };
