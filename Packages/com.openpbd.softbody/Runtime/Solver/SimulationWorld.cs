@@ -82,7 +82,8 @@ namespace OpenPbd.Solver
         /// <see cref="FrameStep"/> to <paramref name="steps"/> (cleared first) in the members' order. A failure in one island
         /// (a member's BeginStep, its pairs or its scheduling: a bad collider, a job left holding an array) cancels that
         /// island's frames only; the others step, and once every frame ended the failure is rethrown (several: an
-        /// <see cref="AggregateException"/> of them, in the members' order). A cancelled member's step is left default
+        /// <see cref="AggregateException"/> of them, in the order they happened: the islands' in order, then the ends of
+        /// frames'). A cancelled member's step is left default
         /// (<see cref="FrameStep.Substeps"/> 0): when Step throws, those with substeps did step, including a member whose
         /// end of frame threw after its substeps were committed (a StickBroken handler, a solver's EndFrame).
         /// </summary>

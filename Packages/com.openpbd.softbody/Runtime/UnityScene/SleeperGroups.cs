@@ -276,10 +276,12 @@ namespace OpenPbd.UnityScene
                 if (gap < bestGap) { best = group; bestGap = gap; }
             }
             if (best != null) return best;
-            best = m_FreeGroups.Count > 0 ? m_FreeGroups.Pop() : new Group();
+            best = RentGroup();
             m_Groups.Add(best);
             return best;
         }
+
+        Group RentGroup() => m_FreeGroups.Count > 0 ? m_FreeGroups.Pop() : new Group();
 
         /// <summary>The squared distance between two boxes (0 when they meet).</summary>
         static float Gap(Bounds a, Bounds b)
@@ -333,7 +335,7 @@ namespace OpenPbd.UnityScene
             Vector3 size = group.Box.size;
             int axis = size.x >= size.y && size.x >= size.z ? 0 : size.y >= size.z ? 1 : 2;
             members.Sort(s_ByCentre[axis]);
-            var half = m_FreeGroups.Count > 0 ? m_FreeGroups.Pop() : new Group();
+            var half = RentGroup();
             for (int i = members.Count / 2; i < members.Count; i++)
             {
                 members[i].Group = half;
