@@ -67,8 +67,7 @@ namespace Unity.Jobs
                 r.Units = r.UnitCount;
                 r.UnitsClaimed = 0;
                 r.UnitsLeft = r.Units;
-                r.Pending = 1;
-                r.Closed = false;
+                r.Pending = 1; // Closed is false since the record was rented (Sync resets it)
                 for (int d = 0; d < r.DependencyCount; d++)
                 {
                     JobHandle h = r.Dependencies[d];
